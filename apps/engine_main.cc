@@ -1,0 +1,93 @@
+// The engine process: motion + strategy, one tick per 8 ms motion frame.
+// Reads the joint state, runs motion (for now the safe posture) and publishes
+// the joint command and the odometry with the body inclination. Strategy and
+// the motion engine join the pipeline in their issues.
+
+#include <cstring>
+
+#include "apps/process_setup.h"
+#include "motion/inclination_estimator.h"
+#include "motion/safe_posture.h"
+#include "platform/message_checks.h"
+#include "uchile_msgs/localization_t.hpp"
+#include "uchile_msgs/odometry_t.hpp"
+#include "uchile_msgs/vision_percepts_t.hpp"
+
+namespace {
+
+using namespace uchile;
+
+int EngineMain(int argc, char** argv) {
+  apps::ProcessContext process(
+      apps::ParseProcessOptions(argc, argv, "engine",
+                                "engine: the motion and strategy process of one robot. It serves "
+                                "every tick (8 ms motion frame)\nof the clock (UCHILSIM, a robot "
+                                "bridge or a test driver) on the robot's LCM channels."),
+      "engine", /*read_camera=*/false, /*read_joint_state=*/true);
+  const RobotModel& model = process.model();
+  auto& runtime = process.runtime();
+  auto& percepts = process.bus().Subscribe<uchile_msgs::vision_percepts_t>(
+      process.channels().percepts, 4, platform::CheckPercepts);
+  auto& localization = process.bus().Subscribe<uchile_msgs::localization_t>(
+      process.channels().localization, 4, platform::CheckLocalization);
+
+  // Modules, in the order they run.
+  motion::InclinationEstimator inclination(process.Load<motion::InclinationEstimator::Params>("inclination_estimator"));
+  motion::SafePosture posture(model, process.Load<motion::SafePosture::Params>("safe_posture"));
+  process.LogParameterOrigins();
+
+  // Representations, sized once: nothing in the loop allocates for them.
+  JointArray<double> measured{};
+  motion::InclinationEstimator::Output body{};
+  motion::SafePosture::Output references{};
+  uchile_msgs::joint_command_t command{};
+  command.num_joints = static_cast<int8_t>(kNumJoints);
+  command.position.resize(kNumJoints);
+  command.p_gain.resize(kNumJoints);
+  command.i_gain.resize(kNumJoints);
+  command.d_gain.resize(kNumJoints);
+  command.num_leds = static_cast<int8_t>(model.leds.size());
+  command.led.assign(model.leds.size(), 0.0f);
+  uchile_msgs::odometry_t odometry{};
+  uchile_msgs::localization_t belief{};  // what strategy will read
+
+  platform::SensorReadings sensors;
+  while (process.robot().Read(&sensors) == platform::RobotInterface::ReadStatus::kTick) {
+    const double dt = runtime.tick().period_us * 1e-6;
+    if (const auto* state = sensors.joint_state) {
+      for (std::size_t i = 0; i < kNumJoints; ++i) measured.values[i] = state->position[i];
+      motion::InclinationEstimator::Inputs in;
+      std::memcpy(in.acceleration, state->acceleration, sizeof(in.acceleration));
+      in.dt = dt;
+      inclination.Update(in, &body);
+    }
+    if (runtime.Input(percepts)) {
+      // Strategy consumes percepts from its issue on.
+    }
+    if (const auto* estimate = runtime.Input(localization)) belief = *estimate;
+
+    if (posture.Update({sensors.joint_state ? &measured : nullptr, dt}, &references)) {
+      command.utime = sensors.utime;
+      for (std::size_t i = 0; i < kNumJoints; ++i) {
+        command.position[i] = static_cast<float>(references.position.values[i]);
+        command.p_gain[i] = static_cast<float>(references.p_gain);
+        command.i_gain[i] = static_cast<float>(references.i_gain);
+        command.d_gain[i] = static_cast<float>(references.d_gain);
+      }
+      process.robot().Write(command);  // refused until the robot has been sensed
+    }
+
+    // The robot does not walk yet: it stays at the origin of O.
+    odometry.utime = sensors.utime;
+    odometry.body_roll = static_cast<float>(body.roll);
+    odometry.body_pitch = static_cast<float>(body.pitch);
+    runtime.Publish(process.channels().odometry, odometry);
+    process.robot().EndTick();
+  }
+  process.Log("end of run after " + std::to_string(runtime.ticks_served()) + " ticks");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return apps::RunProcessMain("engine", EngineMain, argc, argv); }

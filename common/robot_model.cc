@@ -1,0 +1,100 @@
+#include "common/robot_model.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numbers>
+
+#include "common/config.h"
+
+namespace uchile {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+std::filesystem::path ModelFile(const std::filesystem::path& root, std::string_view model) {
+  if (model.find('/') != std::string_view::npos || model.ends_with(".yaml")) return model;
+  std::string folder;
+  for (char c : model) {
+    if (std::isalnum(static_cast<unsigned char>(c))) {
+      folder += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+  }
+  return root / folder / "interface.yaml";
+}
+
+std::vector<std::string> ReadNames(ParamReader& reader, std::string_view key) {
+  std::vector<std::string> names;
+  reader.Require(key, &names);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty()) throw ConfigError(reader.Where(key) + ": empty name");
+    if (std::count(names.begin(), names.end(), names[i]) > 1) {
+      throw ConfigError(reader.Where(key) + ": '" + names[i] + "' is listed twice");
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
+RobotModel RobotModel::Load(const std::filesystem::path& models_root, std::string_view model) {
+  const auto file = ModelFile(models_root, model);
+  if (!std::filesystem::is_regular_file(file)) {
+    throw ConfigError("robot model '" + std::string(model) + "': no file " + file.string());
+  }
+  return LoadFile(file);
+}
+
+RobotModel RobotModel::LoadFile(const std::filesystem::path& file) {
+  ParamReader reader = ParamReader::FromFile(file);
+  RobotModel model;
+  model.source = file.string();
+  reader.Require("name", &model.name);
+
+  // Every joint of common/joints.h must be described, and nothing else.
+  ParamReader& joints = reader.Child("joints");
+  for (const auto& key : joints.Keys()) {
+    if (!JointFromName(key)) throw ConfigError(joints.Where(key) + ": not a joint of common/joints.h");
+  }
+  for (std::size_t i = 0; i < kNumJoints; ++i) {
+    const Joint joint = JointAt(i);
+    const std::string_view name = JointName(joint);
+    if (!joints.Has(name)) throw ConfigError(joints.Where(name) + ": joint is missing");
+    ParamReader& entry = joints.Child(name);
+    double min_deg = 0, max_deg = 0, speed = 0;
+    entry.Require("min_deg", &min_deg);
+    entry.Require("max_deg", &max_deg);
+    entry.Require("max_speed", &speed);
+    if (!(min_deg < max_deg)) throw ConfigError(entry.Where("max_deg") + ": must exceed min_deg");
+    if (!(speed > 0)) throw ConfigError(entry.Where("max_speed") + ": must be positive [rad/s]");
+    model.joints[joint] = {min_deg * kDegToRad, max_deg * kDegToRad, speed};
+  }
+
+  ParamReader& camera = reader.Child("camera");
+  double fov_h_deg = 0, fov_v_deg = 0, exposure_ms = 0;
+  camera.Require("width_px", &model.camera.width_px);
+  camera.Require("height_px", &model.camera.height_px);
+  camera.Require("frame_rate", &model.camera.frame_rate);
+  camera.Require("horizontal_fov_deg", &fov_h_deg);
+  camera.Require("vertical_fov_deg", &fov_v_deg);
+  camera.Require("default_exposure_ms", &exposure_ms);
+  if (model.camera.width_px <= 0 || model.camera.width_px > 4096 || model.camera.height_px <= 0 ||
+      model.camera.height_px > 4096) {
+    throw ConfigError(camera.Where("width_px") + ": image size must be 1..4096 px each way");
+  }
+  if (!(model.camera.frame_rate > 0)) throw ConfigError(camera.Where("frame_rate") + ": must be positive");
+  if (!(fov_h_deg > 0 && fov_h_deg < 180 && fov_v_deg > 0 && fov_v_deg < 180)) {
+    throw ConfigError(camera.Where("horizontal_fov_deg") + ": fields of view must be in (0, 180) deg");
+  }
+  model.camera.horizontal_fov = fov_h_deg * kDegToRad;
+  model.camera.vertical_fov = fov_v_deg * kDegToRad;
+  model.camera.default_exposure_time = exposure_ms / 1000.0;
+
+  model.switches = ReadNames(reader, "switches");
+  model.ranges = ReadNames(reader, "ranges");
+  model.leds = ReadNames(reader, "leds");
+  reader.Finish();
+  return model;
+}
+
+}  // namespace uchile

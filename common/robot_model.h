@@ -1,0 +1,48 @@
+#pragma once
+// RobotModel: the constant description of one robot model's interface, loaded
+// from models/<model>/interface.yaml: its joints with limits and speeds, the
+// camera, the switches, range sensors and LEDs. The hardware abstraction layer
+// and both processes size and check everything from it, so ERS-7 and ERS-210
+// run through the same code. State (what the joints do now) lives elsewhere.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/joints.h"
+
+namespace uchile {
+
+struct JointLimits {
+  double min_position = 0.0;  ///< [rad] software limit
+  double max_position = 0.0;  ///< [rad] software limit
+  double max_speed = 0.0;     ///< [rad/s] recommended maximum joint speed
+};
+
+struct CameraSpec {
+  int width_px = 0;
+  int height_px = 0;
+  double frame_rate = 0.0;            ///< [Hz]
+  double horizontal_fov = 0.0;        ///< [rad]
+  double vertical_fov = 0.0;          ///< [rad]
+  double default_exposure_time = 0.0; ///< [s]
+};
+
+struct RobotModel {
+  std::string name;    ///< "ERS-7", "ERS-210"
+  std::string source;  ///< the file it was loaded from
+  JointArray<JointLimits> joints;
+  CameraSpec camera;
+  std::vector<std::string> switches;  ///< touch and paw switches, wire order
+  std::vector<std::string> ranges;    ///< infrared distance sensors, wire order
+  std::vector<std::string> leds;      ///< LEDs, wire order
+
+  /// Loads `models/<folder>/interface.yaml`, where `model` is a model name
+  /// ("ERS-7" -> folder ers7) or a path to an interface file. Throws
+  /// ConfigError naming the file and field for anything missing or wrong.
+  static RobotModel Load(const std::filesystem::path& models_root, std::string_view model);
+  static RobotModel LoadFile(const std::filesystem::path& file);
+};
+
+}  // namespace uchile

@@ -1,0 +1,103 @@
+#include "platform/bus.h"
+
+#include <iostream>
+
+#include "common/config.h"
+
+namespace uchile::platform {
+namespace {
+
+std::unique_ptr<lcm::LCM> Open(const std::string& url) {
+  auto lcm = std::make_unique<lcm::LCM>(url);
+  if (!lcm->good()) {
+    throw ConfigError("LCM URL '" + url + "': LCM could not open it (bad URL, or no multicast route: run inside tools/netns-run)");
+  }
+  return lcm;
+}
+
+bool ShouldLog(int64_t count) { return count <= 3 || count % 1000 == 0; }
+
+}  // namespace
+
+Bus::Bus(const std::string& url, const std::string& publish_url, LogFunction log)
+    : in_(Open(url)), log_(std::move(log)) {
+  if (!publish_url.empty() && publish_url != url) out_ = Open(publish_url);
+}
+
+Bus::~Bus() = default;
+
+void Bus::Log(std::string_view text) const {
+  if (log_) {
+    log_(text);
+  } else {
+    std::cerr << text << '\n';
+  }
+}
+
+void Bus::AddInbox(std::unique_ptr<InboxBase> inbox) {
+  const std::string channel = inbox->channel();
+  if (inboxes_.contains(channel)) throw std::logic_error("channel subscribed twice: " + channel);
+  InboxBase* raw = inbox.get();
+  raw->bus_ = this;
+  inboxes_.emplace(channel, std::move(inbox));
+  // LCM reads the channel as a regular expression; our names have no special characters.
+  in_->subscribeFunction(channel, &Bus::OnMessage, static_cast<void*>(raw));
+}
+
+InboxBase* Bus::Find(std::string_view channel) const {
+  auto it = inboxes_.find(channel);
+  return it == inboxes_.end() ? nullptr : it->second.get();
+}
+
+void Bus::OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel, void* context) {
+  auto* inbox = static_cast<InboxBase*>(context);
+  std::string why;
+  ChannelStats& stats = inbox->stats_;
+  const auto outcome = inbox->Receive(rbuf->data, rbuf->data_size, &why);
+  int64_t* counter = nullptr;
+  const char* what = "";
+  switch (outcome) {
+    case InboxBase::Outcome::kAccepted: ++stats.received; return;
+    case InboxBase::Outcome::kDuplicate: counter = &stats.duplicates; what = "duplicate"; break;
+    case InboxBase::Outcome::kMalformed: counter = &stats.malformed; what = "malformed"; break;
+    case InboxBase::Outcome::kOversized: counter = &stats.oversized; what = "oversized"; break;
+    case InboxBase::Outcome::kOutOfRange: counter = &stats.out_of_range; what = "out of range"; break;
+  }
+  ++*counter;
+  if (ShouldLog(*counter)) {
+    inbox->bus_->Log("bus: ignored " + std::string(what) + " message #" + std::to_string(*counter) +
+                     " on '" + channel + "'" + (why.empty() ? "" : ": " + why));
+  }
+}
+
+bool Bus::PublishRaw(const std::string& channel, const void* data, std::size_t size) {
+  lcm::LCM& lcm = out_ ? *out_ : *in_;
+  if (lcm.publish(channel, data, static_cast<unsigned int>(size)) != 0) {
+    if (ShouldLog(++publish_failures_)) Log("bus: could not publish on '" + channel + "'");
+    return false;
+  }
+  return true;
+}
+
+int Bus::Handle(int timeout_ms) {
+  int status = in_->handleTimeout(timeout_ms);
+  if (status <= 0) return status < 0 ? -1 : 0;
+  int dispatched = 1;
+  while ((status = in_->handleTimeout(0)) > 0) ++dispatched;
+  return dispatched;
+}
+
+ChannelStats Bus::TotalStats() const {
+  ChannelStats total;
+  for (const auto& [name, inbox] : inboxes_) {
+    const ChannelStats& s = inbox->stats();
+    total.received += s.received;
+    total.malformed += s.malformed;
+    total.oversized += s.oversized;
+    total.out_of_range += s.out_of_range;
+    total.duplicates += s.duplicates;
+  }
+  return total;
+}
+
+}  // namespace uchile::platform

@@ -1,0 +1,40 @@
+#pragma once
+// Channel names. Robot channels are namespaced "<robot>/<topic>" (robot names
+// like "blue1", "red4") so that many robots share one LCM bus; the clock, game
+// state and ground truth are global. docs/protocol.md lists every channel with
+// its direction, rate and type.
+
+#include <string>
+#include <string_view>
+
+namespace uchile::platform {
+
+inline constexpr std::string_view kClockChannel = "clock";            // sim_clock_t
+inline constexpr std::string_view kAckChannel = "clock_ack";          // tick_ack_t
+inline constexpr std::string_view kHelloChannel = "clock_hello";      // process_hello_t
+inline constexpr std::string_view kGameStateChannel = "game_state";   // game_state_t
+inline constexpr std::string_view kGroundTruthChannel = "ground_truth";  // ground_truth_t
+
+/// The channels of one robot.
+struct RobotChannels {
+  explicit RobotChannels(std::string_view robot);
+
+  std::string robot;          ///< "blue1"
+  std::string tick;           ///< tick_t, clock -> both processes
+  std::string camera;         ///< camera_frame_t, robot -> perceptual
+  std::string joint_state;    ///< joint_state_t, robot -> both processes
+  std::string joint_command;  ///< joint_command_t, engine -> robot
+  std::string odometry;       ///< odometry_t, engine -> perceptual
+  std::string percepts;       ///< vision_percepts_t, perceptual -> engine
+  std::string localization;   ///< localization_t, perceptual -> engine
+  std::string team_out;       ///< team_message_t, engine -> relay
+};
+
+/// "team_blue" or "team_red": team messages relayed to a team.
+std::string TeamChannel(std::string_view team);
+
+/// Checks a robot name: "blue" or "red" then a player number 1..4. Returns the
+/// problem, or an empty string when the name is good.
+std::string CheckRobotName(std::string_view robot);
+
+}  // namespace uchile::platform

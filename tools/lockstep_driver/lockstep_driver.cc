@@ -1,0 +1,277 @@
+#include "tools/lockstep_driver/lockstep_driver.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "common/config.h"
+#include "common/robot_model.h"
+#include "platform/bus.h"
+#include "platform/channels.h"
+#include "platform/lockstep.h"
+#include "platform/message_checks.h"
+#include "tools/lockstep_driver/synthetic_robot.h"
+#include "uchile_msgs/localization_t.hpp"
+#include "uchile_msgs/odometry_t.hpp"
+#include "uchile_msgs/vision_percepts_t.hpp"
+
+namespace uchile::tools {
+namespace {
+
+using platform::LockstepError;
+using platform::ProcessName;
+
+constexpr const char* kProcesses[] = {"perceptual", "engine"};
+
+/// The robot processes this driver started; killed and reaped on destruction.
+class Children {
+ public:
+  ~Children() {
+    for (auto& child : children_) {
+      if (child.pid > 0) kill(child.pid, SIGKILL);
+    }
+    for (auto& child : children_) {
+      if (child.pid > 0) waitpid(child.pid, nullptr, 0);
+    }
+  }
+
+  void Spawn(const ProcessName& name, const std::vector<std::string>& argv) {
+    std::vector<char*> args;
+    for (const auto& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+    args.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) throw LockstepError("cannot fork for " + name.Key());
+    if (pid == 0) {
+      execv(args[0], args.data());
+      std::fprintf(stderr, "lockstep-driver: cannot run %s\n", args[0]);
+      _exit(127);
+    }
+    children_.push_back({name, pid});
+  }
+
+  /// Throws naming the first child that has exited; `expected_exit` allows a clean 0.
+  void Check(bool expected_exit = false) {
+    for (auto& child : children_) {
+      if (child.pid <= 0) continue;
+      int status = 0;
+      if (waitpid(child.pid, &status, WNOHANG) != child.pid) continue;
+      child.pid = -child.pid;
+      if (expected_exit && WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
+      const std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                  : "exited with status " + std::to_string(WEXITSTATUS(status));
+      throw LockstepError(child.name.Key() + " (pid " + std::to_string(-child.pid) + ") " + how);
+    }
+  }
+
+  /// Waits up to `timeout_ms` for every child to exit with status 0.
+  void AwaitExit(int timeout_ms) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (std::any_of(children_.begin(), children_.end(), [](const auto& c) { return c.pid > 0; })) {
+      Check(/*expected_exit=*/true);
+      if (std::chrono::steady_clock::now() > deadline) {
+        throw LockstepError("processes did not exit within " + std::to_string(timeout_ms) +
+                            " ms of the end of the run");
+      }
+      usleep(2000);
+    }
+  }
+
+  bool empty() const { return children_.empty(); }
+
+ private:
+  struct Child {
+    ProcessName name;
+    pid_t pid;
+  };
+  std::vector<Child> children_;
+};
+
+double Percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0;
+  const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+/// One robot as the driver sees it: the synthetic body and the inboxes for its processes' outputs.
+struct DrivenRobot {
+  std::string name;
+  platform::RobotChannels channels;
+  SyntheticRobot body;
+  platform::Inbox<uchile_msgs::joint_command_t>* commands;
+  platform::Inbox<uchile_msgs::odometry_t>* odometry;
+  platform::Inbox<uchile_msgs::vision_percepts_t>* percepts;
+  platform::Inbox<uchile_msgs::localization_t>* localization;
+  int64_t commands_expected = 0, odometry_expected = 0, frames_expected = 0;
+};
+
+}  // namespace
+
+bool DriverSummary::clean() const {
+  if (stale_acks || process_rejected || process_duplicates || process_out_of_order) return false;
+  return std::all_of(channels.begin(), channels.end(), [](const ChannelCount& c) {
+    return c.received == c.expected && c.duplicates == 0 && c.rejected == 0;
+  });
+}
+
+std::string DriverSummary::ToJson() const {
+  std::ostringstream out;
+  out << "{\"ticks\": " << ticks << ", \"robots\": " << robots << ", \"processes\": " << processes
+      << ", \"wall_seconds\": " << wall_seconds << ", \"ticks_per_second\": " << ticks_per_second
+      << ", \"round_trip_median_us\": " << round_trip_median_us
+      << ", \"round_trip_p99_us\": " << round_trip_p99_us << ", \"stale_acks\": " << stale_acks
+      << ", \"process_rejected\": " << process_rejected
+      << ", \"process_duplicates\": " << process_duplicates
+      << ", \"process_out_of_order\": " << process_out_of_order
+      << ", \"clean\": " << (clean() ? "true" : "false") << ", \"channels\": [";
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    const auto& c = channels[i];
+    out << (i ? ", " : "") << "{\"channel\": \"" << c.channel << "\", \"expected\": " << c.expected
+        << ", \"received\": " << c.received << ", \"duplicates\": " << c.duplicates
+        << ", \"rejected\": " << c.rejected << "}";
+  }
+  out << "]}";
+  return out.str();
+}
+
+std::string DriverSummary::ToText() const {
+  std::ostringstream out;
+  out << ticks << " ticks, " << robots << " robot(s), " << processes << " processes in "
+      << wall_seconds << " s: " << ticks_per_second << " ticks/s; tick round trip median "
+      << round_trip_median_us << " us, p99 " << round_trip_p99_us << " us\n";
+  for (const auto& c : channels) {
+    out << "  " << c.channel << ": " << c.received << "/" << c.expected << " received"
+        << (c.duplicates ? ", " + std::to_string(c.duplicates) + " duplicated" : "")
+        << (c.rejected ? ", " + std::to_string(c.rejected) + " rejected" : "") << "\n";
+  }
+  out << (clean() ? "no message lost, duplicated or reordered" : "MESSAGES LOST, DUPLICATED OR REORDERED");
+  return out.str();
+}
+
+DriverSummary RunDriver(const DriverOptions& options) {
+  if (options.robots.empty()) throw ConfigError("--robots: at least one robot");
+  if (options.ticks <= 0) throw ConfigError("--ticks: must be positive");
+  for (const auto& robot : options.robots) {
+    if (auto why = platform::CheckRobotName(robot); !why.empty()) throw ConfigError("--robots: " + why);
+  }
+  const RobotModel model = RobotModel::Load(options.models_dir, options.model);
+  platform::Bus bus(options.lcm_url);
+  platform::LockstepClock::Options clock_options;
+  clock_options.lockstep = options.lockstep;
+  clock_options.ack_timeout_ms = options.ack_timeout_ms;
+  clock_options.start_timeout_ms = options.start_timeout_ms;
+  platform::LockstepClock clock(bus, clock_options);
+
+  std::vector<std::unique_ptr<DrivenRobot>> robots;
+  std::vector<ProcessName> processes;
+  for (std::size_t i = 0; i < options.robots.size(); ++i) {
+    const std::string& name = options.robots[i];
+    // Stagger cameras over the ticks of a frame period so frames do not bunch up.
+    const auto phase = static_cast<int64_t>(i % 4) * 8000;
+    auto robot = std::make_unique<DrivenRobot>(DrivenRobot{
+        name, platform::RobotChannels(name), SyntheticRobot(model, options.seed * 1000 + i, phase),
+        nullptr, nullptr, nullptr, nullptr});
+    robot->commands = &bus.Subscribe<uchile_msgs::joint_command_t>(
+        robot->channels.joint_command, 8,
+        [&model](const auto& command) { return platform::CheckJointCommand(model, command); });
+    robot->odometry = &bus.Subscribe<uchile_msgs::odometry_t>(robot->channels.odometry, 8, platform::CheckOdometry);
+    robot->percepts = &bus.Subscribe<uchile_msgs::vision_percepts_t>(robot->channels.percepts, 8, platform::CheckPercepts);
+    robot->localization = &bus.Subscribe<uchile_msgs::localization_t>(robot->channels.localization, 8, platform::CheckLocalization);
+    for (const char* process : kProcesses) processes.push_back({name, process});
+    robots.push_back(std::move(robot));
+  }
+
+  Children children;
+  if (options.spawn) {
+    for (const auto& process : processes) {
+      std::vector<std::string> argv = {options.bin_dir + "/" + process.process, "--robot", process.robot,
+                                       "--model", options.model, "--lcm-url", options.lcm_url,
+                                       "--models", options.models_dir};
+      if (!options.config_dir.empty()) {
+        argv.push_back("--config");
+        argv.push_back(options.config_dir);
+      }
+      children.Spawn(process, argv);
+    }
+  }
+  auto last_check = std::chrono::steady_clock::now();
+  if (!children.empty()) {
+    clock.SetWatchdog([&] {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_check < std::chrono::milliseconds(20)) return;
+      last_check = now;
+      children.Check();
+    });
+  }
+  clock.AwaitHello(processes);
+
+  const auto start = std::chrono::steady_clock::now();
+  const double dt = clock_options.period_us * 1e-6;
+  uchile_msgs::joint_state_t state{};
+  uchile_msgs::camera_frame_t frame{};
+  for (int64_t tick = 0; tick < options.ticks; ++tick) {
+    for (auto& robot : robots) {
+      const int64_t previous = clock.utime() - clock_options.period_us;
+      robot->body.Step(dt, tick > 0 ? robot->commands->Find(previous) : nullptr);
+      robot->body.FillJointState(clock.utime(), &state);
+      bus.Publish(robot->channels.joint_state, state);
+      clock.List(robot->name, robot->channels.joint_state);
+      clock.Serve({robot->name, "engine"});
+      ++robot->odometry_expected;
+      if (tick > 0) ++robot->commands_expected;  // the engine senses at its first tick, moves from the next
+      if (robot->body.CameraDue(clock.utime())) {
+        robot->body.FillCameraFrame(clock.utime(), &frame);
+        bus.Publish(robot->channels.camera, frame);
+        clock.List(robot->name, robot->channels.camera);
+        clock.Serve({robot->name, "perceptual"});
+        ++robot->frames_expected;
+      }
+    }
+    clock.PublishTick();
+    clock.AwaitAcks();
+    clock.Advance();
+    if (options.progress_every_ticks > 0 && (tick + 1) % options.progress_every_ticks == 0) {
+      std::cerr << "lockstep-driver: tick " << tick + 1 << "/" << options.ticks << std::endl;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  clock.PublishEnd();
+  if (!children.empty()) children.AwaitExit(5000);
+
+  DriverSummary summary;
+  summary.ticks = options.ticks;
+  summary.robots = static_cast<int>(robots.size());
+  summary.processes = static_cast<int>(processes.size());
+  summary.wall_seconds = wall;
+  summary.ticks_per_second = static_cast<double>(options.ticks) / wall;
+  summary.round_trip_median_us = Percentile(clock.stats().round_trip_us, 0.5);
+  summary.round_trip_p99_us = Percentile(clock.stats().round_trip_us, 0.99);
+  summary.stale_acks = clock.stats().stale_acks;
+  for (const auto& process : processes) {
+    if (const auto* ack = clock.LastAck(process)) {
+      summary.process_rejected += ack->messages_rejected;
+      summary.process_duplicates += ack->messages_duplicate;
+      summary.process_out_of_order += ack->ticks_out_of_order;
+    }
+  }
+  for (const auto& robot : robots) {
+    auto add = [&](const platform::InboxBase& inbox, int64_t expected) {
+      const auto& s = inbox.stats();
+      summary.channels.push_back({inbox.channel(), expected, s.received, s.duplicates, s.rejected()});
+    };
+    add(*robot->commands, robot->commands_expected);
+    add(*robot->odometry, robot->odometry_expected);
+    add(*robot->percepts, robot->frames_expected);
+    add(*robot->localization, robot->frames_expected);
+  }
+  return summary;
+}
+
+}  // namespace uchile::tools
