@@ -22,7 +22,7 @@ Usage: )" + program + R"( [options]
   --robot NAME        robot name, blue1..blue4 or red1..red4 (default blue1); or give
   --team TEAM --player N   the same as two options: blue|red and 1..4
   --model MODEL       robot model: ERS-7, ERS-210, or a path to an interface.yaml (default ERS-7)
-  --lcm-url URL       LCM bus (default udpm://239.255.76.67:7667?ttl=0); run tests and
+  --lcm-url URL       LCM bus (default udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152); run tests and
                       tries inside tools/netns-run so nothing leaves the machine
   --config DIR        config folder (default <root>/config)
   --models DIR        models folder (default <root>/models)

@@ -18,7 +18,7 @@ namespace uchile::apps {
 struct ProcessOptions {
   std::string robot = "blue1";
   std::string model = "ERS-7";
-  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string lcm_url = platform::kDefaultLcmUrl;
   std::string config_dir;  ///< default: <root>/config
   std::string models_dir;  ///< default: <root>/models
   std::string scenario;

@@ -24,18 +24,24 @@ function(uchile_add_test name)
   gtest_discover_tests(${name} PROPERTIES ${props} DISCOVERY_TIMEOUT 30)
 endfunction()
 
-# uchile_add_benchmark(<name> SOURCES <src>... LABELS <area> [LIBS <lib>...] [SMOKE_ARGS <arg>...])
-# Builds a Google Benchmark program and registers a short smoke run in ctest
-# (label `benchmark`) so that every benchmark keeps compiling and running.
+# uchile_add_benchmark(<name> SOURCES <src>... LABELS <area> [LIBS <lib>...] [SMOKE_ARGS <arg>...] [NETNS])
+# Builds a Google Benchmark program and registers a smoke run in ctest (label
+# `benchmark`) so that every benchmark keeps compiling and running. NETNS runs
+# it inside tools/netns-run (benchmarks that start LCM processes).
 function(uchile_add_benchmark name)
   if(NOT UCHILE_BUILD_BENCHMARKS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS;SMOKE_ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "NETNS" "" "SOURCES;LABELS;LIBS;SMOKE_ARGS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark uchile_warnings)
   target_compile_definitions(${name} PRIVATE
     UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}" UCHILE_BINARY_ROOT="${CMAKE_BINARY_DIR}")
-  add_test(NAME ${name}.smoke COMMAND ${name} ${ARG_SMOKE_ARGS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  set(runner)
+  if(ARG_NETNS)
+    set(runner ${UCHILE_SOURCE_ROOT}/tools/netns-run)
+  endif()
+  add_test(NAME ${name}.smoke COMMAND ${runner} $<TARGET_FILE:${name}> ${ARG_SMOKE_ARGS})
   set_tests_properties(${name}.smoke PROPERTIES LABELS "benchmark;${ARG_LABELS}" TIMEOUT 300 RUN_SERIAL TRUE)
 endfunction()

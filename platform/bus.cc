@@ -10,7 +10,10 @@ namespace {
 std::unique_ptr<lcm::LCM> Open(const std::string& url) {
   auto lcm = std::make_unique<lcm::LCM>(url);
   if (!lcm->good()) {
-    throw ConfigError("LCM URL '" + url + "': LCM could not open it (bad URL, or no multicast route: run inside tools/netns-run)");
+    const bool file = url.starts_with("file://");
+    throw ConfigError("LCM URL '" + url + "': LCM could not open it" +
+                      (file ? " (not an LCM log, or not readable)"
+                            : " (a bad URL, or no multicast route: run inside tools/netns-run)"));
   }
   return lcm;
 }
@@ -80,11 +83,8 @@ bool Bus::PublishRaw(const std::string& channel, const void* data, std::size_t s
 }
 
 int Bus::Handle(int timeout_ms) {
-  int status = in_->handleTimeout(timeout_ms);
-  if (status <= 0) return status < 0 ? -1 : 0;
-  int dispatched = 1;
-  while ((status = in_->handleTimeout(0)) > 0) ++dispatched;
-  return dispatched;
+  const int status = in_->handleTimeout(timeout_ms);
+  return status < 0 ? -1 : (status > 0 ? 1 : 0);
 }
 
 ChannelStats Bus::TotalStats() const {

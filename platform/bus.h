@@ -212,10 +212,10 @@ class Bus {
   }
   bool PublishRaw(const std::string& channel, const void* data, std::size_t size);
 
-  /// Dispatches received messages into the inboxes: waits up to `timeout_ms`
-  /// for the first, then takes whatever else is already there. Returns the
-  /// number dispatched, or -1 when the input has ended or failed (the end of a
-  /// replayed log).
+  /// Dispatches one received message into its inbox, waiting up to
+  /// `timeout_ms` for it. Returns 1, 0 on time-out, or -1 when the input has
+  /// ended or failed (the end of a replayed log). One at a time, so that a
+  /// replayed log is read no further than the tick being served needs.
   int Handle(int timeout_ms);
 
   /// Totals over all channels.

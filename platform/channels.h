@@ -9,6 +9,10 @@
 
 namespace uchile::platform {
 
+/// The default bus: LCM's usual group and port, never routed off the host
+/// (ttl=0), with a receive buffer big enough for a team's camera frames.
+inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152";
+
 inline constexpr std::string_view kClockChannel = "clock";            // sim_clock_t
 inline constexpr std::string_view kAckChannel = "clock_ack";          // tick_ack_t
 inline constexpr std::string_view kHelloChannel = "clock_hello";      // process_hello_t

@@ -298,6 +298,10 @@ void LockstepClock::AwaitAcks() {
     }
     stats_.round_trip_us.push_back(
         std::chrono::duration<double, std::micro>(Clock::now() - tick_published_).count());
+    if (options_.paced) {
+      next_wall_tick_ += std::chrono::microseconds(options_.period_us);
+      while (Clock::now() < next_wall_tick_) bus_.Handle(std::max(1, MillisecondsUntil(next_wall_tick_)));
+    }
   } else {
     // Real time: acks are not waited for, but a process silent for the ack timeout still stops the run.
     next_wall_tick_ += std::chrono::microseconds(options_.period_us);

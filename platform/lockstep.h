@@ -132,6 +132,7 @@ class LockstepClock {
   struct Options {
     int32_t period_us = 8000;    ///< [us] one motion frame
     bool lockstep = true;        ///< false: real time, paced by the wall clock
+    bool paced = false;          ///< lockstep, but never faster than the wall clock (for viewing, recording)
     int ack_timeout_ms = 1000;   ///< a process silent this long is named and the run stops
     int start_timeout_ms = 10000;  ///< how long to wait for every hello
   };

@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -93,6 +96,48 @@ class Children {
   std::vector<Child> children_;
 };
 
+/// Sends malformed variants of `valid` (an encoded good message) on `channel`:
+/// truncated, oversized and garbage, `count` of each; returns how many it sent.
+class Fuzzer {
+ public:
+  explicit Fuzzer(uint64_t seed) : state_(seed) {}
+
+  template <typename Msg>
+  int64_t Send(platform::Bus& bus, const std::string& channel, const Msg& valid, int count,
+               const Msg* out_of_range) {
+    std::vector<uint8_t> bytes(static_cast<std::size_t>(valid.getEncodedSize()));
+    valid.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    int64_t sent = 0;
+    for (int i = 0; i < count; ++i) {
+      // Truncated: a proper prefix, often past the type hash.
+      bus.PublishRaw(channel, bytes.data(), Next() % bytes.size());
+      // Oversized: the whole message plus 1..16 bytes.
+      std::vector<uint8_t> longer = bytes;
+      longer.resize(bytes.size() + 1 + Next() % 16, static_cast<uint8_t>(Next()));
+      bus.PublishRaw(channel, longer.data(), longer.size());
+      // Garbage: 1..256 random bytes.
+      std::vector<uint8_t> garbage(1 + Next() % 256);
+      for (auto& b : garbage) b = static_cast<uint8_t>(Next());
+      bus.PublishRaw(channel, garbage.data(), garbage.size());
+      sent += 3;
+      if (out_of_range) {
+        bus.Publish(channel, *out_of_range);
+        ++sent;
+      }
+    }
+    return sent;
+  }
+
+ private:
+  uint64_t Next() {  // splitmix64
+    uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  uint64_t state_;
+};
+
 double Percentile(std::vector<double> values, double fraction) {
   if (values.empty()) return 0;
   const auto k = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
@@ -112,12 +157,57 @@ struct DrivenRobot {
   int64_t commands_expected = 0, odometry_expected = 0, frames_expected = 0;
 };
 
+/// Bad messages on every channel `robot`'s processes subscribe to, sent on a
+/// camera tick (both processes serve it, so both count all of them before
+/// acknowledging). Returns how many the processes receive in all. The shared
+/// clock channel is fuzzed only in one-robot runs, where both its readers
+/// serve the tick.
+int64_t Fuzz(Fuzzer& fuzzer, platform::Bus& bus, const DrivenRobot& robot,
+             const uchile_msgs::joint_state_t& state, const uchile_msgs::camera_frame_t& frame, int count,
+             bool fuzz_clock, std::map<std::string, int64_t>* sent) {
+  const platform::RobotChannels& ch = robot.channels;
+  uchile_msgs::joint_state_t bad_state = state;
+  bad_state.num_joints = 3;
+  bad_state.position.resize(3);
+  bad_state.velocity.resize(3);
+  bad_state.effort.resize(3);
+  uchile_msgs::camera_frame_t bad_frame{};  // 0x0 image: the wrong size for any model
+  bad_frame.utime = frame.utime;
+  uchile_msgs::odometry_t odometry{};
+  uchile_msgs::odometry_t bad_odometry{};
+  bad_odometry.x = std::nan("");
+  uchile_msgs::vision_percepts_t percepts{};
+  uchile_msgs::localization_t localization{};
+  uchile_msgs::localization_t bad_localization{};
+  bad_localization.theta = std::numeric_limits<double>::infinity();
+  uchile_msgs::tick_t tick{};
+  uchile_msgs::sim_clock_t clock{};
+
+  int64_t to_processes = 0;
+  auto note = [&](const std::string& channel, int64_t n, int receivers) {
+    (*sent)[channel] += n;
+    to_processes += n * receivers;
+  };
+  note(ch.joint_state, fuzzer.Send(bus, ch.joint_state, state, count, &bad_state), 1);
+  note(ch.camera, fuzzer.Send(bus, ch.camera, frame, count, &bad_frame), 1);
+  note(ch.odometry, fuzzer.Send(bus, ch.odometry, odometry, count, &bad_odometry), 1);
+  note(ch.percepts, fuzzer.Send(bus, ch.percepts, percepts, count, static_cast<const uchile_msgs::vision_percepts_t*>(nullptr)), 1);
+  note(ch.localization, fuzzer.Send(bus, ch.localization, localization, count, &bad_localization), 1);
+  note(ch.tick, fuzzer.Send(bus, ch.tick, tick, count, static_cast<const uchile_msgs::tick_t*>(nullptr)), 2);
+  if (fuzz_clock) {
+    const std::string channel(platform::kClockChannel);
+    note(channel, fuzzer.Send(bus, channel, clock, count, static_cast<const uchile_msgs::sim_clock_t*>(nullptr)), 2);
+  }
+  return to_processes;
+}
+
 }  // namespace
 
 bool DriverSummary::clean() const {
-  if (stale_acks || process_rejected || process_duplicates || process_out_of_order) return false;
+  if (stale_acks || process_duplicates || process_out_of_order) return false;
+  if (process_rejected != process_expected_rejected) return false;
   return std::all_of(channels.begin(), channels.end(), [](const ChannelCount& c) {
-    return c.received == c.expected && c.duplicates == 0 && c.rejected == 0;
+    return c.received == c.expected && c.duplicates == 0 && c.rejected == c.expected_rejected;
   });
 }
 
@@ -130,12 +220,13 @@ std::string DriverSummary::ToJson() const {
       << ", \"process_rejected\": " << process_rejected
       << ", \"process_duplicates\": " << process_duplicates
       << ", \"process_out_of_order\": " << process_out_of_order
+      << ", \"process_expected_rejected\": " << process_expected_rejected
       << ", \"clean\": " << (clean() ? "true" : "false") << ", \"channels\": [";
   for (std::size_t i = 0; i < channels.size(); ++i) {
     const auto& c = channels[i];
     out << (i ? ", " : "") << "{\"channel\": \"" << c.channel << "\", \"expected\": " << c.expected
         << ", \"received\": " << c.received << ", \"duplicates\": " << c.duplicates
-        << ", \"rejected\": " << c.rejected << "}";
+        << ", \"rejected\": " << c.rejected << ", \"expected_rejected\": " << c.expected_rejected << "}";
   }
   out << "]}";
   return out.str();
@@ -149,7 +240,14 @@ std::string DriverSummary::ToText() const {
   for (const auto& c : channels) {
     out << "  " << c.channel << ": " << c.received << "/" << c.expected << " received"
         << (c.duplicates ? ", " + std::to_string(c.duplicates) + " duplicated" : "")
-        << (c.rejected ? ", " + std::to_string(c.rejected) + " rejected" : "") << "\n";
+        << (c.rejected ? ", " + std::to_string(c.rejected) + " rejected (" +
+                             std::to_string(c.expected_rejected) + " bad ones sent)"
+                       : "")
+        << "\n";
+  }
+  if (process_expected_rejected) {
+    out << "  processes rejected " << process_rejected << " of the " << process_expected_rejected
+        << " bad messages sent to them\n";
   }
   out << (clean() ? "no message lost, duplicated or reordered" : "MESSAGES LOST, DUPLICATED OR REORDERED");
   return out.str();
@@ -165,6 +263,7 @@ DriverSummary RunDriver(const DriverOptions& options) {
   platform::Bus bus(options.lcm_url);
   platform::LockstepClock::Options clock_options;
   clock_options.lockstep = options.lockstep;
+  clock_options.paced = options.paced;
   clock_options.ack_timeout_ms = options.ack_timeout_ms;
   clock_options.start_timeout_ms = options.start_timeout_ms;
   platform::LockstepClock clock(bus, clock_options);
@@ -216,6 +315,9 @@ DriverSummary RunDriver(const DriverOptions& options) {
   const double dt = clock_options.period_us * 1e-6;
   uchile_msgs::joint_state_t state{};
   uchile_msgs::camera_frame_t frame{};
+  Fuzzer fuzzer(options.seed);
+  std::map<std::string, int64_t> fuzz_sent;  // channel -> bad messages sent
+  int64_t fuzz_to_processes = 0;
   for (int64_t tick = 0; tick < options.ticks; ++tick) {
     for (auto& robot : robots) {
       const int64_t previous = clock.utime() - clock_options.period_us;
@@ -232,6 +334,7 @@ DriverSummary RunDriver(const DriverOptions& options) {
         clock.List(robot->name, robot->channels.camera);
         clock.Serve({robot->name, "perceptual"});
         ++robot->frames_expected;
+        if (options.fuzz > 0) fuzz_to_processes += Fuzz(fuzzer, bus, *robot, state, frame, options.fuzz, robots.size() == 1, &fuzz_sent);
       }
     }
     clock.PublishTick();
@@ -271,6 +374,8 @@ DriverSummary RunDriver(const DriverOptions& options) {
     add(*robot->percepts, robot->frames_expected);
     add(*robot->localization, robot->frames_expected);
   }
+  for (auto& channel : summary.channels) channel.expected_rejected = fuzz_sent[channel.channel];
+  summary.process_expected_rejected = fuzz_to_processes;
   return summary;
 }
 

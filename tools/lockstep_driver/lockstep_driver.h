@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "platform/channels.h"
+
 namespace uchile::tools {
 
 struct DriverOptions {
@@ -15,15 +17,20 @@ struct DriverOptions {
   std::string model = "ERS-7";
   int64_t ticks = 1000;
   bool lockstep = true;            ///< false: real time, paced by the wall clock
+  bool paced = false;              ///< lockstep, no faster than the wall clock
   int ack_timeout_ms = 1000;
   int start_timeout_ms = 20000;
-  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string lcm_url = platform::kDefaultLcmUrl;
   uint64_t seed = 1;
   bool spawn = false;              ///< start each robot's perceptual and engine processes
   std::string bin_dir;             ///< where perceptual and engine are (with spawn)
   std::string models_dir;
   std::string config_dir;          ///< passed to spawned processes when set
   int progress_every_ticks = 0;    ///< 0: no progress lines
+  /// >0: on every camera tick, send this many truncated, oversized, garbage and
+  /// (where a check applies) out-of-range messages on every channel the robot
+  /// processes subscribe to; the summary then expects exactly those rejections.
+  int fuzz = 0;
 };
 
 struct ChannelCount {
@@ -32,6 +39,7 @@ struct ChannelCount {
   int64_t received = 0;  ///< accepted by the driver
   int64_t duplicates = 0;
   int64_t rejected = 0;
+  int64_t expected_rejected = 0;  ///< bad messages the driver itself sent (fuzz)
 };
 
 struct DriverSummary {
@@ -46,6 +54,7 @@ struct DriverSummary {
   int64_t process_rejected = 0;       ///< summed over the processes' last acks
   int64_t process_duplicates = 0;
   int64_t process_out_of_order = 0;
+  int64_t process_expected_rejected = 0;  ///< fuzz the processes must have counted
   std::vector<ChannelCount> channels;
   /// No message lost, duplicated or reordered anywhere.
   bool clean() const;

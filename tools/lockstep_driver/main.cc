@@ -27,9 +27,11 @@ Usage: lockstep-driver [options]      (inside tools/netns-run)
   --ticks N            ticks to run (default 1000; one tick is 8 ms of robot time)
   --model MODEL        ERS-7 or ERS-210 (default ERS-7)
   --real-time          pace ticks by the wall clock instead of lockstep
+  --paced              lockstep, but no faster than the wall clock (to watch or
+                       record a run with a logger that must keep up)
   --ack-timeout-ms MS  silence that stops the run (default 1000)
   --start-timeout-ms MS  how long to wait for every process's hello (default 20000)
-  --lcm-url URL        LCM bus (default udpm://239.255.76.67:7667?ttl=0)
+  --lcm-url URL        LCM bus (default udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152)
   --seed N             seed of the synthetic robots (default 1)
   --spawn              start each robot's perceptual and engine processes
   --bin-dir DIR        where perceptual and engine are (default: beside this program)
@@ -37,6 +39,9 @@ Usage: lockstep-driver [options]      (inside tools/netns-run)
   --config DIR         config folder handed to spawned processes
   --json FILE          also write the summary as JSON to FILE
   --progress N         print a progress line every N ticks
+  --fuzz N             on every camera tick send N truncated, oversized, garbage
+                       and out-of-range messages on every channel the processes
+                       read; the run is clean only if each was counted and ignored
   --help               this text
 
 Exit status: 0 clean run, 1 messages lost/duplicated/reordered, 2 bad options,
@@ -99,6 +104,7 @@ int Main(int argc, char** argv) {
     else if (arg == "--ticks") options.ticks = Number(arg, value());
     else if (arg == "--model") options.model = value();
     else if (arg == "--real-time") options.lockstep = false;
+    else if (arg == "--paced") options.paced = true;
     else if (arg == "--ack-timeout-ms") options.ack_timeout_ms = static_cast<int>(Number(arg, value()));
     else if (arg == "--start-timeout-ms") options.start_timeout_ms = static_cast<int>(Number(arg, value()));
     else if (arg == "--lcm-url") options.lcm_url = value();
@@ -108,6 +114,7 @@ int Main(int argc, char** argv) {
     else if (arg == "--models") options.models_dir = value();
     else if (arg == "--config") options.config_dir = value();
     else if (arg == "--json") json_file = value();
+    else if (arg == "--fuzz") options.fuzz = static_cast<int>(Number(arg, value()));
     else if (arg == "--progress") options.progress_every_ticks = static_cast<int>(Number(arg, value()));
     else throw ConfigError("unknown option '" + arg + "' (see --help)");
   }
