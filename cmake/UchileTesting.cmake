@@ -17,7 +17,12 @@ function(uchile_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main uchile_warnings)
   target_compile_definitions(${name} PRIVATE
     UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}" UCHILE_BINARY_ROOT="${CMAKE_BINARY_DIR}")
-  set(props LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  # One LABELS entry per label: gtest_discover_tests flattens a list value
+  # (CMake issue 17812), and repeated LABELS entries add up.
+  set(props TIMEOUT ${ARG_TIMEOUT})
+  foreach(label IN LISTS ARG_LABELS)
+    list(APPEND props LABELS ${label})
+  endforeach()
   if(ARG_SERIAL)
     list(APPEND props RUN_SERIAL TRUE)
   endif()

@@ -78,13 +78,18 @@ RobotModel RobotModel::LoadFile(const std::filesystem::path& file) {
   camera.Require("horizontal_fov_deg", &fov_h_deg);
   camera.Require("vertical_fov_deg", &fov_v_deg);
   camera.Require("default_exposure_ms", &exposure_ms);
-  if (model.camera.width_px <= 0 || model.camera.width_px > 4096 || model.camera.height_px <= 0 ||
-      model.camera.height_px > 4096) {
-    throw ConfigError(camera.Where("width_px") + ": image size must be 1..4096 px each way");
+  for (const auto& [key, size] : {std::pair{"width_px", model.camera.width_px},
+                                   std::pair{"height_px", model.camera.height_px}}) {
+    if (size <= 0 || size > 4096) {
+      throw ConfigError(camera.Where(key) + ": must be 1..4096 px, got " + std::to_string(size));
+    }
   }
   if (!(model.camera.frame_rate > 0)) throw ConfigError(camera.Where("frame_rate") + ": must be positive");
   if (!(fov_h_deg > 0 && fov_h_deg < 180 && fov_v_deg > 0 && fov_v_deg < 180)) {
     throw ConfigError(camera.Where("horizontal_fov_deg") + ": fields of view must be in (0, 180) deg");
+  }
+  if (!(exposure_ms > 0 && exposure_ms < 1000)) {
+    throw ConfigError(camera.Where("default_exposure_ms") + ": must be in (0, 1000) ms");
   }
   model.camera.horizontal_fov = fov_h_deg * kDegToRad;
   model.camera.vertical_fov = fov_v_deg * kDegToRad;
@@ -93,6 +98,11 @@ RobotModel RobotModel::LoadFile(const std::filesystem::path& file) {
   model.switches = ReadNames(reader, "switches");
   model.ranges = ReadNames(reader, "ranges");
   model.leds = ReadNames(reader, "leds");
+  // The wire carries these counts in int8 fields.
+  for (const auto& [key, names] : {std::pair{"switches", &model.switches}, std::pair{"ranges", &model.ranges},
+                                   std::pair{"leds", &model.leds}}) {
+    if (names->size() > 100) throw ConfigError(reader.Where(key) + ": at most 100 names");
+  }
   reader.Finish();
   return model;
 }

@@ -6,8 +6,12 @@
 
 namespace uchile::motion {
 
+namespace {
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+}  // namespace
+
 JointArray<double> SafePosture::Params::DefaultPosture() {
-  JointArray<double> posture{};
+  JointArray<double> posture{};  // [deg] below, converted at the end
   for (Joint leg_start : {Joint::kFrontLeftRotator, Joint::kFrontRightRotator}) {
     posture.values[Index(leg_start)] = 10;      // rotator: leg slightly forward
     posture.values[Index(leg_start) + 1] = 8;   // abductor: slightly out
@@ -20,6 +24,7 @@ JointArray<double> SafePosture::Params::DefaultPosture() {
   }
   posture[Joint::kTailTilt] = 20;
   posture[Joint::kMouth] = -5;
+  for (double& angle : posture.values) angle *= kDegToRad;
   return posture;
 }
 
@@ -34,8 +39,7 @@ SafePosture::SafePosture(const RobotModel& model, const Params& params)
   }
   for (std::size_t i = 0; i < kNumJoints; ++i) {
     const JointLimits& limits = model.joints.values[i];
-    target_.values[i] = std::clamp(params.posture_deg.values[i] * std::numbers::pi / 180.0,
-                                   limits.min_position, limits.max_position);
+    target_.values[i] = std::clamp(params.posture.values[i], limits.min_position, limits.max_position);
   }
 }
 
@@ -71,7 +75,9 @@ void ReadParams(ParamReader& reader, SafePosture::Params* params) {
     for (const auto& key : posture.Keys()) {
       const auto joint = JointFromName(key);
       if (!joint) throw ConfigError(posture.Where(key) + ": not a joint of common/joints.h");
-      posture.Read(key, &params->posture_deg[*joint]);
+      double degrees = 0;
+      posture.Require(key, &degrees);
+      params->posture[*joint] = degrees * kDegToRad;
     }
   }
   reader.Read("speed_fraction", &params->speed_fraction);

@@ -18,8 +18,9 @@ namespace uchile::motion {
 class SafePosture {
  public:
   struct Params {
-    /// [deg] the posture, per joint (a sitting-up stand by default).
-    JointArray<double> posture_deg = DefaultPosture();
+    /// [rad] the posture, per joint (a low stand by default). The file gives
+    /// it in degrees, as `posture_deg: {joint_name: angle}`.
+    JointArray<double> posture = DefaultPosture();
     /// Fraction of each joint's max speed used to get there (0..1].
     double speed_fraction = 0.25;
     /// [N*m/rad, N*m/(rad*s), N*m*s/rad] servo gains sent with every reference.

@@ -157,18 +157,20 @@ template <typename Msg>
 class Listener final : public InboxBase {
  public:
   using Callback = std::function<void(const Msg&)>;
-  Listener(std::string channel, std::size_t max_bytes, Callback callback)
-      : InboxBase(std::move(channel), max_bytes), callback_(std::move(callback)) {}
+  using Check = std::function<std::string(const Msg&)>;
+  Listener(std::string channel, std::size_t max_bytes, Callback callback, Check check)
+      : InboxBase(std::move(channel), max_bytes), callback_(std::move(callback)), check_(std::move(check)) {}
   bool Has(int64_t) const override { return false; }
 
  private:
   Outcome Receive(const void* data, std::size_t size, std::string* why) override {
-    const Outcome outcome = DecodeChecked(data, size, &msg_, why, std::function<std::string(const Msg&)>());
+    const Outcome outcome = DecodeChecked(data, size, &msg_, why, check_);
     if (outcome == Outcome::kAccepted) callback_(msg_);
     return outcome;
   }
   Msg msg_{};
   Callback callback_;
+  Check check_;
 };
 
 class Bus {
@@ -194,8 +196,8 @@ class Bus {
   /// Subscribes `callback` to every accepted message on `channel`.
   template <typename Msg>
   void Listen(const std::string& channel, typename Listener<Msg>::Callback callback,
-              std::size_t max_bytes = 1 << 16) {
-    AddInbox(std::make_unique<Listener<Msg>>(channel, max_bytes, std::move(callback)));
+              typename Listener<Msg>::Check check = {}, std::size_t max_bytes = 1 << 16) {
+    AddInbox(std::make_unique<Listener<Msg>>(channel, max_bytes, std::move(callback), std::move(check)));
   }
 
   /// The inbox of a subscribed channel, or nullptr.

@@ -26,6 +26,7 @@ int64_t WallMicroseconds() {
 std::string CheckTick(const uchile_msgs::tick_t& tick) {
   if (tick.tick < 0 || tick.utime < 0) return "negative tick or utime";
   if (tick.period_us <= 0) return "period_us must be positive";
+  if (tick.num_serve < 0 || tick.num_inputs < 0) return "negative count";
   return "";
 }
 
@@ -37,9 +38,7 @@ LockstepParticipant::LockstepParticipant(Bus& bus, Options options)
     : bus_(bus), options_(std::move(options)) {
   const RobotChannels channels(options_.robot);
   bus_.Listen<uchile_msgs::tick_t>(
-      channels.tick, [this](const uchile_msgs::tick_t& tick) {
-        if (CheckTick(tick).empty()) OnTick(tick);
-      });
+      channels.tick, [this](const uchile_msgs::tick_t& tick) { OnTick(tick); }, CheckTick);
   bus_.Listen<uchile_msgs::sim_clock_t>(std::string(kClockChannel),
                                         [this](const uchile_msgs::sim_clock_t& clock) {
                                           if (clock.end_of_run) end_of_run_ = true;

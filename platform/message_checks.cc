@@ -65,9 +65,14 @@ std::string CheckJointCommand(const RobotModel& model, const uchile_msgs::joint_
       return std::string(JointName(JointAt(i))) + " reference " + std::to_string(q) +
              " rad is outside the joint limits";
     }
-    if (!(command.p_gain[i] >= 0) || !(command.i_gain[i] >= 0) || !(command.d_gain[i] >= 0)) {
-      return std::string(JointName(JointAt(i))) + " has a negative or non-finite gain";
+    for (float gain : {command.p_gain[i], command.i_gain[i], command.d_gain[i]}) {
+      if (!std::isfinite(gain) || gain < 0) {
+        return std::string(JointName(JointAt(i))) + " has a negative or non-finite gain";
+      }
     }
+  }
+  for (float led : command.led) {
+    if (!(led >= 0 && led <= 1)) return "an LED brightness is outside 0..1";
   }
   return "";
 }
@@ -91,7 +96,15 @@ std::string CheckPercepts(const uchile_msgs::vision_percepts_t& p) {
 }
 
 std::string CheckLocalization(const uchile_msgs::localization_t& l) {
-  if (!AllFinite({l.x, l.y, l.theta, l.ball_x, l.ball_y, l.pose_dispersion})) return "a value is not finite";
+  if (!AllFinite({l.x, l.y, l.theta, l.ball_x, l.ball_y, l.ball_vx, l.ball_vy, l.pose_dispersion})) {
+    return "a value is not finite";
+  }
+  for (const auto& row : l.pose_covariance) {
+    if (!AllFinite(row)) return "pose_covariance is not finite";
+  }
+  for (const auto& row : l.ball_covariance) {
+    if (!AllFinite(row)) return "ball_covariance is not finite";
+  }
   return "";
 }
 

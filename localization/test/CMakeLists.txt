@@ -1,1 +1,3 @@
+# Unit tests of localization/: dead reckoning.
+uchile_add_test(odometry_localizer_test SOURCES odometry_localizer_test.cc LABELS localization unit LIBS uchile_localization)
 

@@ -1,1 +1,4 @@
+# Unit tests of motion/: safe posture and inclination estimate.
+uchile_add_test(safe_posture_test SOURCES safe_posture_test.cc LABELS motion unit LIBS uchile_motion)
+uchile_add_test(inclination_estimator_test SOURCES inclination_estimator_test.cc LABELS motion unit LIBS uchile_motion)
 
