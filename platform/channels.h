@@ -26,7 +26,7 @@ struct RobotChannels {
   std::string robot;          ///< "blue1"
   std::string tick;           ///< tick_t, clock -> both processes
   std::string camera;         ///< camera_frame_t, robot -> perceptual
-  std::string joint_state;    ///< joint_state_t, robot -> both processes
+  std::string joint_state;    ///< joint_state_t, robot -> engine
   std::string joint_command;  ///< joint_command_t, engine -> robot
   std::string odometry;       ///< odometry_t, engine -> perceptual
   std::string percepts;       ///< vision_percepts_t, perceptual -> engine

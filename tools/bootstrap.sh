@@ -12,6 +12,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang-format
   # libraries (each found by find_package or pkg-config)
   libeigen3-dev libode-dev libopencv-dev libosmesa6-dev libassimp-dev libyaml-cpp-dev
+  liburdfdom-dev                # URDF robot descriptions (the simulator's models)
   liblcm-dev libglib2.0-dev     # LCM; its pkg-config file needs glib's
   liblcm-bin                    # lcm-gen, lcm-logger, lcm-logplayer
   libgtest-dev libbenchmark-dev
