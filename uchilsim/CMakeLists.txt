@@ -4,6 +4,12 @@
 #   render/   OSMesa cameras: robot cameras (YUV), class images, overview
 #   game/     game controller (2005 four-legged rules) and scenes
 #   app/      the simulator process and the match runner
+# The 2005 field and the ball, built from models/field/field_2005.yaml.
+add_library(uchile_sim_field model/field.cc)
+target_include_directories(uchile_sim_field PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uchile_sim_field PUBLIC uchile_common Eigen3::Eigen PRIVATE uchile_warnings)
+uchile_add_test(field_test SOURCES model/test/field_test.cc LABELS sim unit LIBS uchile_sim_field)
+
 foreach(part model physics render game app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
