@@ -1,15 +1,10 @@
 #include "tools/lockstep_driver/lockstep_driver.h"
 
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -20,6 +15,7 @@
 #include "platform/channels.h"
 #include "platform/lockstep.h"
 #include "platform/message_checks.h"
+#include "platform/process_group.h"
 #include "tools/lockstep_driver/synthetic_robot.h"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
@@ -32,69 +28,6 @@ using platform::LockstepError;
 using platform::ProcessName;
 
 constexpr const char* kProcesses[] = {"perceptual", "engine"};
-
-/// The robot processes this driver started; killed and reaped on destruction.
-class Children {
- public:
-  ~Children() {
-    for (auto& child : children_) {
-      if (child.pid > 0) kill(child.pid, SIGKILL);
-    }
-    for (auto& child : children_) {
-      if (child.pid > 0) waitpid(child.pid, nullptr, 0);
-    }
-  }
-
-  void Spawn(const ProcessName& name, const std::vector<std::string>& argv) {
-    std::vector<char*> args;
-    for (const auto& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
-    args.push_back(nullptr);
-    const pid_t pid = fork();
-    if (pid < 0) throw LockstepError("cannot fork for " + name.Key());
-    if (pid == 0) {
-      execv(args[0], args.data());
-      std::fprintf(stderr, "lockstep-driver: cannot run %s\n", args[0]);
-      _exit(127);
-    }
-    children_.push_back({name, pid});
-  }
-
-  /// Throws naming the first child that has exited; `expected_exit` allows a clean 0.
-  void Check(bool expected_exit = false) {
-    for (auto& child : children_) {
-      if (child.pid <= 0) continue;
-      int status = 0;
-      if (waitpid(child.pid, &status, WNOHANG) != child.pid) continue;
-      child.pid = -child.pid;
-      if (expected_exit && WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
-      const std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
-                                                  : "exited with status " + std::to_string(WEXITSTATUS(status));
-      throw LockstepError(child.name.Key() + " (pid " + std::to_string(-child.pid) + ") " + how);
-    }
-  }
-
-  /// Waits up to `timeout_ms` for every child to exit with status 0.
-  void AwaitExit(int timeout_ms) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-    while (std::any_of(children_.begin(), children_.end(), [](const auto& c) { return c.pid > 0; })) {
-      Check(/*expected_exit=*/true);
-      if (std::chrono::steady_clock::now() > deadline) {
-        throw LockstepError("processes did not exit within " + std::to_string(timeout_ms) +
-                            " ms of the end of the run");
-      }
-      usleep(2000);
-    }
-  }
-
-  bool empty() const { return children_.empty(); }
-
- private:
-  struct Child {
-    ProcessName name;
-    pid_t pid;
-  };
-  std::vector<Child> children_;
-};
 
 /// Sends malformed variants of `valid` (an encoded good message) on `channel`:
 /// truncated, oversized and garbage, `count` of each; returns how many it sent.
@@ -287,7 +220,7 @@ DriverSummary RunDriver(const DriverOptions& options) {
     robots.push_back(std::move(robot));
   }
 
-  Children children;
+  platform::ProcessGroup children;
   if (options.spawn) {
     for (const auto& process : processes) {
       std::vector<std::string> argv = {options.bin_dir + "/" + process.process, "--robot", process.robot,
@@ -297,7 +230,7 @@ DriverSummary RunDriver(const DriverOptions& options) {
         argv.push_back("--config");
         argv.push_back(options.config_dir);
       }
-      children.Spawn(process, argv);
+      children.Spawn(process.Key(), argv);
     }
   }
   auto last_check = std::chrono::steady_clock::now();
