@@ -9,7 +9,8 @@ add_library(uchile_platform
   lockstep.cc
   message_checks.cc
   process_group.cc
-  robot_interface.cc)
+  robot_interface.cc
+  run_recorder.cc)
 target_include_directories(uchile_platform PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uchile_platform PUBLIC uchile_common uchile_msgs PRIVATE uchile_warnings)
 

@@ -73,7 +73,18 @@ void Bus::OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel, 
   }
 }
 
+void Bus::TapReceived(const std::string& regex, RawTap on_receive) {
+  receive_taps_.push_back(std::make_unique<RawTap>(std::move(on_receive)));
+  in_->subscribeFunction(
+      regex,
+      +[](const lcm::ReceiveBuffer* rbuf, const std::string& channel, RawTap* tap) {
+        (*tap)(channel, rbuf->data, rbuf->data_size);
+      },
+      receive_taps_.back().get());
+}
+
 bool Bus::PublishRaw(const std::string& channel, const void* data, std::size_t size) {
+  if (publish_tap_) publish_tap_(channel, data, size);
   lcm::LCM& lcm = out_ ? *out_ : *in_;
   if (lcm.publish(channel, data, static_cast<unsigned int>(size)) != 0) {
     if (ShouldLog(++publish_failures_)) Log("bus: could not publish on '" + channel + "'");

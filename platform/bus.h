@@ -200,6 +200,13 @@ class Bus {
     AddInbox(std::make_unique<Listener<Msg>>(channel, max_bytes, std::move(callback), std::move(check)));
   }
 
+  /// Raw taps, for recorders: `on_receive` sees every message on channels
+  /// matching `regex` (an LCM channel regex) before any decoding; `on_publish`
+  /// sees every message this bus publishes.
+  using RawTap = std::function<void(const std::string& channel, const void* data, std::size_t size)>;
+  void TapReceived(const std::string& regex, RawTap on_receive);
+  void TapPublished(RawTap on_publish) { publish_tap_ = std::move(on_publish); }
+
   /// The inbox of a subscribed channel, or nullptr.
   InboxBase* Find(std::string_view channel) const;
 
@@ -237,6 +244,8 @@ class Bus {
   std::map<std::string, std::unique_ptr<InboxBase>, std::less<>> inboxes_;
   std::vector<uint8_t> encode_buffer_;
   int64_t publish_failures_ = 0;
+  RawTap publish_tap_;
+  std::vector<std::unique_ptr<RawTap>> receive_taps_;
   LogFunction log_;
 };
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <tuple>
 #include <thread>
 
 #include "platform/channels.h"
@@ -166,7 +167,7 @@ void LockstepParticipant::Acknowledge() {
 // ---------------------------------------------------------------------- clock
 
 LockstepClock::LockstepClock(Bus& bus, Options options)
-    : bus_(bus), options_(options), run_started_(Clock::now()) {
+    : bus_(bus), options_(options) {
   bus_.Listen<uchile_msgs::tick_ack_t>(std::string(kAckChannel),
                                        [this](const uchile_msgs::tick_ack_t& ack) { OnAck(ack); });
   bus_.Listen<uchile_msgs::process_hello_t>(
@@ -194,7 +195,6 @@ void LockstepClock::AwaitHello(const std::vector<ProcessName>& processes) {
   }
   const auto now = Clock::now();
   for (const auto& name : processes) last_heard_[name] = now;
-  run_started_ = now;
   next_wall_tick_ = now;
 }
 
@@ -222,6 +222,10 @@ void LockstepClock::PublishTick() {
     message.tick = tick_;
     message.period_us = options_.period_us;
     message.lockstep = options_.lockstep;
+    // Acks arrive in any order: list their outputs in a canonical one.
+    std::sort(message.inputs.begin(), message.inputs.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.channel, a.utime) < std::tie(b.channel, b.utime);
+    });
     message.num_serve = static_cast<int8_t>(message.serve.size());
     message.num_inputs = static_cast<int16_t>(message.inputs.size());
     bus_.Publish(robot + "/tick", message);
@@ -232,8 +236,6 @@ void LockstepClock::PublishTick() {
   clock.period_us = options_.period_us;
   clock.mode = options_.lockstep ? uchile_msgs::sim_clock_t::MODE_LOCKSTEP
                                  : uchile_msgs::sim_clock_t::MODE_REAL_TIME;
-  const double wall_s = std::chrono::duration<double>(Clock::now() - run_started_).count();
-  clock.real_time_factor = wall_s > 0 ? static_cast<double>(utime()) * 1e-6 / wall_s : 0.0;
   clock.end_of_run = false;
   bus_.Publish(std::string(kClockChannel), clock);
   tick_published_ = Clock::now();

@@ -203,7 +203,6 @@ class LockstepClock {
   std::map<ProcessName, std::chrono::steady_clock::time_point> last_heard_;
   std::chrono::steady_clock::time_point tick_published_;
   std::chrono::steady_clock::time_point next_wall_tick_;
-  std::chrono::steady_clock::time_point run_started_;
   Stats stats_;
   std::function<void()> watchdog_;
 };

@@ -229,7 +229,6 @@ sim_clock_t Sample<sim_clock_t>() {
   m.tick = 125;
   m.period_us = 8000;
   m.mode = sim_clock_t::MODE_REAL_TIME;
-  m.real_time_factor = 0.97;
   m.end_of_run = 1;
   return m;
 }

@@ -16,6 +16,7 @@
 #include "platform/lockstep.h"
 #include "platform/message_checks.h"
 #include "platform/process_group.h"
+#include "platform/run_recorder.h"
 #include "tools/lockstep_driver/synthetic_robot.h"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
@@ -220,6 +221,8 @@ DriverSummary RunDriver(const DriverOptions& options) {
     robots.push_back(std::move(robot));
   }
 
+  std::unique_ptr<platform::RunRecorder> recorder;
+  if (!options.log_file.empty()) recorder = std::make_unique<platform::RunRecorder>(bus, options.log_file);
   platform::ProcessGroup children;
   if (options.spawn) {
     for (const auto& process : processes) {
@@ -272,6 +275,7 @@ DriverSummary RunDriver(const DriverOptions& options) {
     }
     clock.PublishTick();
     clock.AwaitAcks();
+    if (recorder) recorder->WriteTick(clock, processes);
     clock.Advance();
     if (options.progress_every_ticks > 0 && (tick + 1) % options.progress_every_ticks == 0) {
       std::cerr << "lockstep-driver: tick " << tick + 1 << "/" << options.ticks << std::endl;

@@ -31,6 +31,9 @@ struct DriverOptions {
   /// (where a check applies) out-of-range messages on every channel the robot
   /// processes subscribe to; the summary then expects exactly those rejections.
   int fuzz = 0;
+  /// Non-empty: write the run to this LCM log, stamped with simulated time in
+  /// a canonical order (platform/run_recorder.h): same seed, same file.
+  std::string log_file;
 };
 
 struct ChannelCount {

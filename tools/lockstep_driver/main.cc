@@ -38,6 +38,8 @@ Usage: lockstep-driver [options]      (inside tools/netns-run)
   --models DIR         models folder (default <root>/models)
   --config DIR         config folder handed to spawned processes
   --json FILE          also write the summary as JSON to FILE
+  --log FILE           write the run to FILE as an LCM log stamped with robot
+                       time, in a canonical order: the same seed gives the same file
   --progress N         print a progress line every N ticks
   --fuzz N             on every camera tick send N truncated, oversized, garbage
                        and out-of-range messages on every channel the processes
@@ -114,6 +116,7 @@ int Main(int argc, char** argv) {
     else if (arg == "--models") options.models_dir = value();
     else if (arg == "--config") options.config_dir = value();
     else if (arg == "--json") json_file = value();
+    else if (arg == "--log") options.log_file = value();
     else if (arg == "--fuzz") options.fuzz = static_cast<int>(Number(arg, value()));
     else if (arg == "--progress") options.progress_every_ticks = static_cast<int>(Number(arg, value()));
     else throw ConfigError("unknown option '" + arg + "' (see --help)");
