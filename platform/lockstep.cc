@@ -230,14 +230,7 @@ void LockstepClock::PublishTick() {
     message.num_inputs = static_cast<int16_t>(message.inputs.size());
     bus_.Publish(robot + "/tick", message);
   }
-  uchile_msgs::sim_clock_t clock{};
-  clock.utime = utime();
-  clock.tick = tick_;
-  clock.period_us = options_.period_us;
-  clock.mode = options_.lockstep ? uchile_msgs::sim_clock_t::MODE_LOCKSTEP
-                                 : uchile_msgs::sim_clock_t::MODE_REAL_TIME;
-  clock.end_of_run = false;
-  bus_.Publish(std::string(kClockChannel), clock);
+  PublishClock(/*end_of_run=*/false);
   tick_published_ = Clock::now();
 }
 
@@ -333,14 +326,16 @@ void LockstepClock::Advance() {
   awaited_.clear();
 }
 
-void LockstepClock::PublishEnd() {
+void LockstepClock::PublishEnd() { PublishClock(/*end_of_run=*/true); }
+
+void LockstepClock::PublishClock(bool end_of_run) {
   uchile_msgs::sim_clock_t clock{};
   clock.utime = utime();
   clock.tick = tick_;
   clock.period_us = options_.period_us;
   clock.mode = options_.lockstep ? uchile_msgs::sim_clock_t::MODE_LOCKSTEP
                                  : uchile_msgs::sim_clock_t::MODE_REAL_TIME;
-  clock.end_of_run = true;
+  clock.end_of_run = end_of_run;
   bus_.Publish(std::string(kClockChannel), clock);
 }
 

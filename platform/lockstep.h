@@ -184,6 +184,7 @@ class LockstepClock {
 
  private:
   void OnAck(const uchile_msgs::tick_ack_t& ack);
+  void PublishClock(bool end_of_run);
   bool OutputsMissing(std::string* missing) const;
 
   struct RobotTick {
