@@ -11,3 +11,5 @@ target_link_libraries(uchile_sim_game PUBLIC uchile_sim_field uchile_common PRIV
 uchile_add_test(scene_test SOURCES test/scene_test.cc LABELS sim unit LIBS uchile_sim_game)
 uchile_add_test(game_controller_test SOURCES test/game_controller_test.cc LABELS sim unit
   LIBS uchile_sim_game uchile_msgs)
+uchile_add_test(game_controller_allocation_test SOURCES test/game_controller_allocation_test.cc LABELS sim unit
+  LIBS uchile_sim_game)
