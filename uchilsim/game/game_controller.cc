@@ -34,7 +34,9 @@ Pose2 FPoseToW(const Pose2& X_F, Goal defends) {
   return WPoseToF(X_F, defends);
 }
 
-Goal DefendsIn(Team team, Goal blue_defends) { return team == Team::kBlue ? blue_defends : Other(blue_defends); }
+Goal DefendsIn(Team team, Goal blue_defends) {
+  return team == Team::kBlue ? blue_defends : Other(blue_defends);
+}
 
 // A field point within the penalty area in front of the goal at x = side * L/2,
 // at least `margin` inside its front and side edges (behind the goal line counts).
@@ -66,7 +68,8 @@ std::string Where(const GameController::Params& params, std::string_view key) {
 void CheckRanges(const GameController::Params& p) {
   auto require = [&](bool ok, std::string_view key, const char* expected, double value) {
     if (!ok) {
-      throw ConfigError(Where(p, key) + ": expected " + expected + ", got " + std::to_string(value));
+      throw ConfigError(Where(p, key) + ": expected " + expected + ", got " +
+                        std::to_string(value));
     }
   };
   auto non_negative = [&](double v, std::string_view key) {
@@ -96,18 +99,21 @@ void CheckAgainstField(const GameController::Params& p, const FieldSpec& f) {
   auto require = [&](bool ok, std::string_view key, const std::string& what) {
     if (!ok) throw ConfigError(Where(p, key) + ": " + what + " (field " + f.source + ")");
   };
-  require(p.throw_in_inset < f.width / 2, "ball_out.throw_in_inset", "must be less than half the field width");
-  require(p.out_end_inset < f.length / 2, "ball_out.end_inset", "must be less than half the field length");
+  require(p.throw_in_inset < f.width / 2, "ball_out.throw_in_inset",
+          "must be less than half the field width");
+  require(p.out_end_inset < f.length / 2, "ball_out.end_inset",
+          "must be less than half the field length");
   require(p.return_from_halfway <= f.length / 2, "penalty.return_from_halfway",
           "must be at most half the field length");
-  require(p.illegal_defender_margin < f.penalty_area_width / 2 && p.illegal_defender_margin < f.penalty_area_depth,
+  require(p.illegal_defender_margin < f.penalty_area_width / 2 &&
+              p.illegal_defender_margin < f.penalty_area_depth,
           "penalty.illegal_defender_margin", "must be smaller than the penalty area");
   for (bool kicking : {true, false}) {
     const auto& placement = kicking ? p.kickoff_kicking_team : p.kickoff_other_team;
     for (int player = 1; player <= kPlayersPerTeam; ++player) {
       const Pose2& X_W = placement[static_cast<std::size_t>(player - 1)];
-      const std::string key = std::string("kickoff.") + (kicking ? "kicking_team" : "other_team") + ".player" +
-                              std::to_string(player);
+      const std::string key = std::string("kickoff.") + (kicking ? "kicking_team" : "other_team") +
+                              ".player" + std::to_string(player);
       require(std::isfinite(X_W.theta), key + ".theta", "must be a finite number");
       const char* problem = KickoffProblemW(f, p.illegal_defender_margin, player, kicking, X_W.p);
       if (problem) {
@@ -166,12 +172,14 @@ Pose2 GameController::KickoffPose(PlayerId id, const GameState& state) const {
   return WPoseToF(placement[static_cast<std::size_t>(id.player - 1)], state.Defends(id.team));
 }
 
-Pose2 GameController::ReturnPose(PlayerId id, const GameState& state, const Eigen::Vector2d& p_F_ball) const {
+Pose2 GameController::ReturnPose(PlayerId id, const GameState& state,
+                                 const Eigen::Vector2d& p_F_ball) const {
   if (id.is_goalie()) return KickoffPose(id, state);
   const double own_side = GoalSide(state.Defends(id.team));
   // On the sideline farther from the ball, facing across the field.
   const double y_side = p_F_ball.y() >= 0 ? -1.0 : 1.0;
-  return {{own_side * params_.return_from_halfway, y_side * field_.width / 2}, y_side > 0 ? -kPi / 2 : kPi / 2};
+  return {{own_side * params_.return_from_halfway, y_side * field_.width / 2},
+          y_side > 0 ? -kPi / 2 : kPi / 2};
 }
 
 Pose2 GameController::ParkingPose(PlayerId id) const {
@@ -181,11 +189,12 @@ Pose2 GameController::ParkingPose(PlayerId id) const {
           -kPi / 2};
 }
 
-bool GameController::LegalKickoffPosition(PlayerId id, const GameState& state, const Eigen::Vector2d& p_F) const {
+bool GameController::LegalKickoffPosition(PlayerId id, const GameState& state,
+                                          const Eigen::Vector2d& p_F) const {
   const Goal defends = state.Defends(id.team);
   const Eigen::Vector2d p_W = WToF(defends) * p_F;
-  return KickoffProblemW(field_, params_.illegal_defender_margin, id.player, state.kickoff_team == id.team,
-                         p_W) == nullptr;
+  return KickoffProblemW(field_, params_.illegal_defender_margin, id.player,
+                         state.kickoff_team == id.team, p_W) == nullptr;
 }
 
 bool GameController::LeftTheField(const Eigen::Vector2d& p_F) const {
@@ -203,7 +212,8 @@ void GameController::StartHalf(int half) {
   state_.half = half;
   const bool odd = half % 2 == 1;
   state_.kickoff_team = odd ? params_.first_kickoff_team : Other(params_.first_kickoff_team);
-  state_.blue_defends = odd ? params_.blue_defends_first_half : Other(params_.blue_defends_first_half);
+  state_.blue_defends =
+      odd ? params_.blue_defends_first_half : Other(params_.blue_defends_first_half);
   played_us_ = 0;
 }
 
@@ -231,7 +241,8 @@ void GameController::SetPhase(Phase phase, std::int64_t utime, Output* output) {
   output->events.push_back(Event(GameEvent::Kind::kPhase, utime));
 }
 
-void GameController::ReturnRobot(int robot, const Pose2& X_F, const Inputs& inputs, Output* output) {
+void GameController::ReturnRobot(int robot, const Pose2& X_F, const Inputs& inputs,
+                                 Output* output) {
   state_.penalties[static_cast<std::size_t>(robot)] = {};
   robots_[static_cast<std::size_t>(robot)].armed = false;
   output->placements.push_back({Placement::Kind::kReturnRobot, robot, X_F});
@@ -281,8 +292,9 @@ void GameController::EndHalf(const Inputs& inputs, Output* output) {
   for (int robot = 0; robot < kNumRobots; ++robot) {
     if (state_.penalties[static_cast<std::size_t>(robot)].penalty == Penalty::kNone) continue;
     const PlayerId id = PlayerAt(robot);
-    ReturnRobot(robot, last ? ReturnPose(id, state_, inputs.p_F_ball.head<2>()) : KickoffPose(id, state_), inputs,
-                output);
+    ReturnRobot(robot,
+                last ? ReturnPose(id, state_, inputs.p_F_ball.head<2>()) : KickoffPose(id, state_),
+                inputs, output);
   }
 }
 
@@ -296,7 +308,8 @@ void GameController::PlaceForKickoff(const Inputs& inputs, Output* output) {
     const PlayerId id = PlayerAt(robot);
     const bool legal = r.on_field && LegalKickoffPosition(id, state_, r.X_FB.p);
     if (params_.kickoff_placement == KickoffPlacementRule::kAlways || !legal) {
-      output->placements.push_back({Placement::Kind::kTeleportRobot, robot, KickoffPose(id, state_)});
+      output->placements.push_back(
+          {Placement::Kind::kTeleportRobot, robot, KickoffPose(id, state_)});
       robots_[i].armed = false;
     }
   }
@@ -349,7 +362,8 @@ void GameController::PlayingRules(const Inputs& inputs, Output* output) {
   } else if (!in) {
     const double x_cross = std::clamp(ball.x(), -f.length / 2, f.length / 2);
     double x = x_cross;
-    if (last_touch_ >= 0) x += params_.out_setback * GoalSide(state_.Defends(PlayerAt(last_touch_).team));
+    if (last_touch_ >= 0)
+      x += params_.out_setback * GoalSide(state_.Defends(PlayerAt(last_touch_).team));
     const double x_max = f.length / 2 - params_.out_end_inset;
     x = std::clamp(x, -x_max, x_max);
     const double y = (ball.y() >= 0 ? 1.0 : -1.0) * (f.width / 2 - params_.throw_in_inset);
@@ -369,7 +383,8 @@ void GameController::PlayingRules(const Inputs& inputs, Output* output) {
   for (int robot = 0; robot < kNumRobots; ++robot) {
     const auto i = static_cast<std::size_t>(robot);
     const RobotInput& in_robot = inputs.robots[i];
-    if (!in_robot.present || !in_robot.on_field || state_.penalties[i].penalty != Penalty::kNone) continue;
+    if (!in_robot.present || !in_robot.on_field || state_.penalties[i].penalty != Penalty::kNone)
+      continue;
     const Eigen::Vector2d& p = in_robot.X_FB.p;
     if (!robots_[i].armed) {
       robots_[i].armed = !LeftTheField(p);
@@ -415,13 +430,15 @@ bool GameController::Update(const Inputs& inputs, Output* output) {
   for (int robot = 0; robot < kNumRobots; ++robot) {
     const auto i = static_cast<std::size_t>(robot);
     if (state_.penalties[i].penalty != Penalty::kNone && now >= robots_[i].penalty_end_utime) {
-      ReturnRobot(robot, ReturnPose(PlayerAt(robot), state_, inputs.p_F_ball.head<2>()), inputs, output);
+      ReturnRobot(robot, ReturnPose(PlayerAt(robot), state_, inputs.p_F_ball.head<2>()), inputs,
+                  output);
     }
   }
 
   switch (state_.phase) {
     case Phase::kInitial:
-      if (in_phase >= (state_.half == 1 ? initial_us_ : half_time_us_)) SetPhase(Phase::kReady, now, output);
+      if (in_phase >= (state_.half == 1 ? initial_us_ : half_time_us_))
+        SetPhase(Phase::kReady, now, output);
       break;
     case Phase::kReady:
       if (ball_pending_ && in_phase >= goal_delay_us_) {
@@ -445,7 +462,8 @@ bool GameController::Update(const Inputs& inputs, Output* output) {
 
   // The half ends when its playing time is used up (after this tick's rules:
   // a goal in the last tick counts).
-  if (state_.phase == Phase::kPlaying || state_.phase == Phase::kReady || state_.phase == Phase::kSet) {
+  if (state_.phase == Phase::kPlaying || state_.phase == Phase::kReady ||
+      state_.phase == Phase::kSet) {
     std::int64_t played = played_us_;
     if (state_.phase == Phase::kPlaying) played += now - playing_since_utime_;
     if (played >= half_us_) EndHalf(inputs, output);
@@ -464,26 +482,26 @@ std::string ToString(const GameEvent& e) {
   std::string text = stamp;
   switch (e.kind) {
     case GameEvent::Kind::kPhase:
-      text += "phase " + std::string(PhaseName(e.phase)) + " (half " + std::to_string(e.half) + ", " +
-              Score(e.score) + ", kick-off " + std::string(TeamName(e.kickoff_team)) + ")";
+      text += "phase " + std::string(PhaseName(e.phase)) + " (half " + std::to_string(e.half) +
+              ", " + Score(e.score) + ", kick-off " + std::string(TeamName(e.kickoff_team)) + ")";
       break;
     case GameEvent::Kind::kHalfTime:
       text += "half " + std::to_string(e.half - 1) + " over (" + Score(e.score) +
-              "): teams swap goals, blue defends " + std::string(GoalName(e.blue_defends)) + ", kick-off " +
-              std::string(TeamName(e.team));
+              "): teams swap goals, blue defends " + std::string(GoalName(e.blue_defends)) +
+              ", kick-off " + std::string(TeamName(e.team));
       break;
     case GameEvent::Kind::kGoal:
-      text += "goal for " + std::string(TeamName(e.team)) + ", ball at " + Point(e.where) + ": " + Score(e.score) +
-              "; kick-off " + std::string(TeamName(e.kickoff_team));
+      text += "goal for " + std::string(TeamName(e.team)) + ", ball at " + Point(e.where) + ": " +
+              Score(e.score) + "; kick-off " + std::string(TeamName(e.kickoff_team));
       break;
     case GameEvent::Kind::kBallOut:
       text += "ball out at " + Point(e.where) + ", last touched by " +
-              (e.team_known ? std::string(TeamName(e.team)) : std::string("nobody")) + "; put back at " +
-              Point(e.placed_at);
+              (e.team_known ? std::string(TeamName(e.team)) : std::string("nobody")) +
+              "; put back at " + Point(e.placed_at);
       break;
     case GameEvent::Kind::kPenalty:
-      text += RobotName(PlayerAt(e.robot)) + " penalised for " + std::string(PenaltyName(e.penalty)) + " at " +
-              Point(e.where) + ", removed";
+      text += RobotName(PlayerAt(e.robot)) + " penalised for " +
+              std::string(PenaltyName(e.penalty)) + " at " + Point(e.where) + ", removed";
       break;
     case GameEvent::Kind::kPenaltyOver:
       text += RobotName(PlayerAt(e.robot)) + " back on the field at " + Point(e.placed_at);
@@ -496,7 +514,8 @@ std::string ToString(const GameEvent& e) {
 
 namespace {
 
-void ReadPlacement(ParamReader& reader, std::string_view key, GameController::TeamPlacement* placement) {
+void ReadPlacement(ParamReader& reader, std::string_view key,
+                   GameController::TeamPlacement* placement) {
   if (!reader.Has(key)) return;
   ParamReader& team = reader.Child(key);
   for (int player = 1; player <= kPlayersPerTeam; ++player) {
@@ -519,7 +538,8 @@ void ReadEnum(ParamReader& reader, std::string_view key, const char* expected,
   std::string text;
   reader.Read(key, &text);
   const std::optional<Enum> parsed = parse(text);
-  if (!parsed) throw ConfigError(reader.Where(key) + ": expected " + expected + ", got '" + text + "'");
+  if (!parsed)
+    throw ConfigError(reader.Where(key) + ": expected " + expected + ", got '" + text + "'");
   *value = *parsed;
 }
 
@@ -534,7 +554,8 @@ void ReadParams(ParamReader& reader, GameController::Params* params) {
   reader.Read("ready_duration", &params->ready_duration);
   reader.Read("set_duration", &params->set_duration);
   reader.Read("goal_restart_delay", &params->goal_restart_delay);
-  ReadEnum<Team>(reader, "first_kickoff_team", "blue or red", ParseTeamName, &params->first_kickoff_team);
+  ReadEnum<Team>(reader, "first_kickoff_team", "blue or red", ParseTeamName,
+                 &params->first_kickoff_team);
   ReadEnum<Goal>(reader, "blue_defends_first_half", "skyblue or yellow", ParseGoalName,
                  &params->blue_defends_first_half);
   using Rule = GameController::KickoffPlacementRule;
@@ -572,26 +593,31 @@ void ReadParams(ParamReader& reader, GameController::Params* params) {
 
 // ---- scenes ----
 
-void ApplyKickoffScene(const Scene& scene, Team kicking_team, Goal blue_defends, GameController::Params* params) {
+void ApplyKickoffScene(const Scene& scene, Team kicking_team, Goal blue_defends,
+                       GameController::Params* params) {
   for (const SceneRobot& robot : scene.robots) {
     const std::optional<PlayerId> id = ParseRobotName(robot.name);
     if (!id) continue;  // LoadScene has checked the names
-    auto& placement = id->team == kicking_team ? params->kickoff_kicking_team : params->kickoff_other_team;
-    placement[static_cast<std::size_t>(id->player - 1)] = FPoseToW(robot.X_FR, DefendsIn(id->team, blue_defends));
+    auto& placement =
+        id->team == kicking_team ? params->kickoff_kicking_team : params->kickoff_other_team;
+    placement[static_cast<std::size_t>(id->player - 1)] =
+        FPoseToW(robot.X_FR, DefendsIn(id->team, blue_defends));
   }
 }
 
-Scene KickoffScene(const GameController::Params& params, Team kicking_team, Goal blue_defends, int robots_per_team,
-                   const std::string& model) {
+Scene KickoffScene(const GameController::Params& params, Team kicking_team, Goal blue_defends,
+                   int robots_per_team, const std::string& model) {
   Scene scene;
   const int n = std::clamp(robots_per_team, 0, kPlayersPerTeam);
   for (Team team : {Team::kBlue, Team::kRed}) {
-    const auto& placement = team == kicking_team ? params.kickoff_kicking_team : params.kickoff_other_team;
+    const auto& placement =
+        team == kicking_team ? params.kickoff_kicking_team : params.kickoff_other_team;
     for (int player = 1; player <= n; ++player) {
       SceneRobot robot;
       robot.name = RobotName({team, player});
       robot.model = model;
-      robot.X_FR = WPoseToF(placement[static_cast<std::size_t>(player - 1)], DefendsIn(team, blue_defends));
+      robot.X_FR =
+          WPoseToF(placement[static_cast<std::size_t>(player - 1)], DefendsIn(team, blue_defends));
       scene.robots.push_back(robot);
     }
   }

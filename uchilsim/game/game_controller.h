@@ -23,6 +23,16 @@
 // Throws:   ConfigError from ReadParams and the constructor only. Update never
 //           throws and allocates only while the output vectors grow to the
 //           largest tick seen (clear() keeps their capacity).
+// Use (the simulator, once per physics tick, after the step):
+//   1. fill Inputs: utime, the ball centre, for each robot in the match
+//      present = true, on_field, body pose; ball_contact if physics knows it;
+//   2. Update(inputs, &output);
+//   3. apply output.placements in order before the next step (teleports and
+//      returns at rest; the ball at rest on the carpet; removed robots parked
+//      at the given pose or taken out of the world, then on_field = false);
+//   4. publish GameStateToMessage(output.state, utime, &msg) on "game_state"
+//      (at least twice a second and whenever it changes);
+//   5. append output.events (ToString) to the match log.
 // Time:     only Inputs::utime; no clock is read. The game clock runs only in
 //           Playing; penalty time runs in every phase but Initial and Finished.
 //           Everything is deterministic.
@@ -49,11 +59,11 @@ struct PlayerPenalty {
 /// turns it into the wire type.
 struct GameState {
   Phase phase = Phase::kInitial;
-  int half = 1;                            ///< 1 .. number_of_halves
-  std::int32_t seconds_remaining = 0;      ///< [s] of playing time left in this half, rounded up
-  Team kickoff_team = Team::kBlue;         ///< who kicks off (next, or did last)
-  std::array<int, 2> score{};              ///< goals, indexed by TeamIndex
-  Goal blue_defends = Goal::kSkyBlue;      ///< the goal the blue team defends this half
+  int half = 1;                        ///< 1 .. number_of_halves
+  std::int32_t seconds_remaining = 0;  ///< [s] of playing time left in this half, rounded up
+  Team kickoff_team = Team::kBlue;     ///< who kicks off (next, or did last)
+  std::array<int, 2> score{};          ///< goals, indexed by TeamIndex
+  Goal blue_defends = Goal::kSkyBlue;  ///< the goal the blue team defends this half
   std::array<PlayerPenalty, kNumRobots> penalties{};  ///< indexed by RobotIndex
 
   Goal Defends(Team team) const { return team == Team::kBlue ? blue_defends : Other(blue_defends); }
@@ -75,12 +85,12 @@ struct Placement {
 /// One entry of the match log.
 struct GameEvent {
   enum class Kind : std::int8_t {
-    kPhase,          ///< the phase changed to `phase` (the first update logs the start, Initial)
-    kHalfTime,       ///< half `half` - 1 ended; goals swapped, `team` kicks off
-    kGoal,           ///< `team` scored; `where` is the ball; `team`'s opponent kicks off next
-    kBallOut,        ///< the ball left at `where` and was put back at `placed_at`; `team` touched it last
-    kPenalty,        ///< robot `robot` got `penalty` at `where` and was removed
-    kPenaltyOver,    ///< robot `robot` returned at `placed_at`
+    kPhase,     ///< the phase changed to `phase` (the first update logs the start, Initial)
+    kHalfTime,  ///< half `half` - 1 ended; goals swapped, `team` kicks off
+    kGoal,      ///< `team` scored; `where` is the ball; `team`'s opponent kicks off next
+    kBallOut,  ///< the ball left at `where` and was put back at `placed_at`; `team` touched it last
+    kPenalty,  ///< robot `robot` got `penalty` at `where` and was removed
+    kPenaltyOver,  ///< robot `robot` returned at `placed_at`
   };
   std::int64_t utime = 0;  ///< [us] simulated time of the tick
   Kind kind = Kind::kPhase;
@@ -90,9 +100,9 @@ struct GameEvent {
   bool team_known = true;   ///< false for kBallOut when nobody had touched the ball
   int robot = -1;           ///< kPenalty, kPenaltyOver: RobotIndex
   Penalty penalty = Penalty::kNone;
-  Team kickoff_team = Team::kBlue;     ///< after the event
-  Goal blue_defends = Goal::kSkyBlue;  ///< after the event
-  std::array<int, 2> score{};          ///< the score after the event
+  Team kickoff_team = Team::kBlue;                      ///< after the event
+  Goal blue_defends = Goal::kSkyBlue;                   ///< after the event
+  std::array<int, 2> score{};                           ///< the score after the event
   Eigen::Vector2d where = Eigen::Vector2d::Zero();      ///< [m] in F
   Eigen::Vector2d placed_at = Eigen::Vector2d::Zero();  ///< [m] in F
 };
@@ -181,9 +191,9 @@ class GameController {
   };
 
   struct Inputs {
-    std::int64_t utime = 0;  ///< [us] simulated time; must not decrease
+    std::int64_t utime = 0;                              ///< [us] simulated time; must not decrease
     Eigen::Vector3d p_F_ball = Eigen::Vector3d::Zero();  ///< [m] ball centre, z up
-    std::array<RobotInput, kNumRobots> robots{};          ///< indexed by RobotIndex
+    std::array<RobotInput, kNumRobots> robots{};         ///< indexed by RobotIndex
     /// RobotIndex of a robot whose body touched the ball this tick (physics
     /// contact), or -1: then `touch_distance` decides.
     int ball_contact = -1;
@@ -242,7 +252,8 @@ class GameController {
   GameState state_;
 
   // Times [us]; durations converted once.
-  std::int64_t half_us_, initial_us_, half_time_us_, ready_us_, set_us_, goal_delay_us_, penalty_us_;
+  std::int64_t half_us_, initial_us_, half_time_us_, ready_us_, set_us_, goal_delay_us_,
+      penalty_us_;
   bool started_ = false;
   std::int64_t last_utime_ = 0;
   std::int64_t phase_start_utime_ = 0;

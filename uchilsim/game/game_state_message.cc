@@ -22,7 +22,8 @@ static_assert(static_cast<int>(Penalty::kNone) == game_state_t::PENALTY_NONE);
 static_assert(static_cast<int>(Penalty::kBallHolding) == game_state_t::PENALTY_BALL_HOLDING);
 static_assert(static_cast<int>(Penalty::kGoaliePushing) == game_state_t::PENALTY_GOALIE_PUSHING);
 static_assert(static_cast<int>(Penalty::kPlayerPushing) == game_state_t::PENALTY_PLAYER_PUSHING);
-static_assert(static_cast<int>(Penalty::kIllegalDefender) == game_state_t::PENALTY_ILLEGAL_DEFENDER);
+static_assert(static_cast<int>(Penalty::kIllegalDefender) ==
+              game_state_t::PENALTY_ILLEGAL_DEFENDER);
 static_assert(static_cast<int>(Penalty::kIllegalDefence) == game_state_t::PENALTY_ILLEGAL_DEFENCE);
 static_assert(static_cast<int>(Penalty::kObstruction) == game_state_t::PENALTY_OBSTRUCTION);
 static_assert(static_cast<int>(Penalty::kPickUp) == game_state_t::PENALTY_PICK_UP);

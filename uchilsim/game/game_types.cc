@@ -15,11 +15,16 @@ std::string_view TeamName(Team team) { return team == Team::kBlue ? "blue" : "re
 
 std::string_view PhaseName(Phase phase) {
   switch (phase) {
-    case Phase::kInitial: return "initial";
-    case Phase::kReady: return "ready";
-    case Phase::kSet: return "set";
-    case Phase::kPlaying: return "playing";
-    case Phase::kFinished: return "finished";
+    case Phase::kInitial:
+      return "initial";
+    case Phase::kReady:
+      return "ready";
+    case Phase::kSet:
+      return "set";
+    case Phase::kPlaying:
+      return "playing";
+    case Phase::kFinished:
+      return "finished";
   }
   return "?";
 }
@@ -28,21 +33,33 @@ std::string_view GoalName(Goal goal) { return goal == Goal::kSkyBlue ? "skyblue"
 
 std::string_view PenaltyName(Penalty penalty) {
   switch (penalty) {
-    case Penalty::kNone: return "none";
-    case Penalty::kBallHolding: return "ball holding";
-    case Penalty::kGoaliePushing: return "goalie pushing";
-    case Penalty::kPlayerPushing: return "player pushing";
-    case Penalty::kIllegalDefender: return "illegal defender";
-    case Penalty::kIllegalDefence: return "illegal defence";
-    case Penalty::kObstruction: return "obstruction";
-    case Penalty::kPickUp: return "request for pick-up";
-    case Penalty::kLeavingField: return "leaving the field";
-    case Penalty::kDamage: return "damage";
+    case Penalty::kNone:
+      return "none";
+    case Penalty::kBallHolding:
+      return "ball holding";
+    case Penalty::kGoaliePushing:
+      return "goalie pushing";
+    case Penalty::kPlayerPushing:
+      return "player pushing";
+    case Penalty::kIllegalDefender:
+      return "illegal defender";
+    case Penalty::kIllegalDefence:
+      return "illegal defence";
+    case Penalty::kObstruction:
+      return "obstruction";
+    case Penalty::kPickUp:
+      return "request for pick-up";
+    case Penalty::kLeavingField:
+      return "leaving the field";
+    case Penalty::kDamage:
+      return "damage";
   }
   return "?";
 }
 
-std::string RobotName(PlayerId id) { return std::string(TeamName(id.team)) + std::to_string(id.player); }
+std::string RobotName(PlayerId id) {
+  return std::string(TeamName(id.team)) + std::to_string(id.player);
+}
 
 std::optional<PlayerId> ParseRobotName(std::string_view name) {
   for (Team team : {Team::kBlue, Team::kRed}) {

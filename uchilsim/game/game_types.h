@@ -52,9 +52,12 @@ struct PlayerId {
 };
 
 /// 0..7: blue1..blue4, then red1..red4. Every per-robot array is indexed so.
-constexpr int RobotIndex(PlayerId id) { return TeamIndex(id.team) * kPlayersPerTeam + id.player - 1; }
+constexpr int RobotIndex(PlayerId id) {
+  return TeamIndex(id.team) * kPlayersPerTeam + id.player - 1;
+}
 constexpr PlayerId PlayerAt(int robot_index) {
-  return {robot_index < kPlayersPerTeam ? Team::kBlue : Team::kRed, robot_index % kPlayersPerTeam + 1};
+  return {robot_index < kPlayersPerTeam ? Team::kBlue : Team::kRed,
+          robot_index % kPlayersPerTeam + 1};
 }
 
 /// A planar pose in F: position [m] and heading [rad] about +z from +x.
@@ -66,11 +69,11 @@ struct Pose2 {
 /// Wraps an angle to (-pi, pi].
 double WrapAngle(double angle);
 
-std::string_view TeamName(Team team);    ///< "blue", "red"
-std::string_view PhaseName(Phase phase); ///< "initial", "ready", "set", "playing", "finished"
-std::string_view GoalName(Goal goal);    ///< "skyblue", "yellow"
+std::string_view TeamName(Team team);     ///< "blue", "red"
+std::string_view PhaseName(Phase phase);  ///< "initial", "ready", "set", "playing", "finished"
+std::string_view GoalName(Goal goal);     ///< "skyblue", "yellow"
 std::string_view PenaltyName(Penalty penalty);  ///< "leaving the field", ...
-std::string RobotName(PlayerId id);      ///< "blue1" .. "red4"
+std::string RobotName(PlayerId id);             ///< "blue1" .. "red4"
 /// "blue1".."blue4", "red1".."red4"; nullopt for anything else.
 std::optional<PlayerId> ParseRobotName(std::string_view name);
 std::optional<Team> ParseTeamName(std::string_view name);

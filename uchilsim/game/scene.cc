@@ -98,9 +98,11 @@ void ValidateScene(const Scene& scene, const std::string& source, const FieldSpe
     bool known_model = false;
     for (const char* model : kModels) known_model = known_model || robot.model == model;
     if (!known_model) {
-      throw ConfigError(where + ".model: '" + robot.model + "' is not a robot model: expected ERS-7 or ERS-210");
+      throw ConfigError(where + ".model: '" + robot.model +
+                        "' is not a robot model: expected ERS-7 or ERS-210");
     }
-    if (!std::isfinite(robot.X_FR.theta)) throw ConfigError(where + ".theta: must be a finite number");
+    if (!std::isfinite(robot.X_FR.theta))
+      throw ConfigError(where + ".theta: must be a finite number");
     CheckOnCarpet(field, robot.X_FR.p, where);
   }
   if (scene.ball) {
@@ -112,8 +114,9 @@ void ValidateScene(const Scene& scene, const std::string& source, const FieldSpe
 std::string SceneToYaml(const Scene& scene) {
   YAML::Emitter out;
   out.SetDoublePrecision(std::numeric_limits<double>::max_digits10);
-  out << YAML::Comment("UCHILSIM scene: poses in the field frame F (origin at the centre spot, +x toward "
-                       "the sky-blue goal), m, rad, m/s");
+  out << YAML::Comment(
+      "UCHILSIM scene: poses in the field frame F (origin at the centre spot, +x toward "
+      "the sky-blue goal), m, rad, m/s");
   out << YAML::BeginMap;
   if (scene.ball) {
     out << YAML::Key << "ball" << YAML::Value << YAML::Flow << YAML::BeginMap;

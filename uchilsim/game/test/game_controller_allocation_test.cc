@@ -28,7 +28,8 @@ namespace uchile::sim {
 namespace {
 
 TEST(GameControllerAllocation, AWholeMatchMakesNoHeapAllocationOnceTheOutputIsReserved) {
-  const FieldSpec field = FieldSpec::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/field/field_2005.yaml");
+  const FieldSpec field =
+      FieldSpec::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/field/field_2005.yaml");
   GameController::Params params;
   params.half_duration = 40;
   params.ready_duration = 3;
@@ -40,7 +41,8 @@ TEST(GameControllerAllocation, AWholeMatchMakesNoHeapAllocationOnceTheOutputIsRe
   out.events.reserve(3 * kNumRobots);
   for (int robot = 0; robot < kNumRobots; ++robot) {
     in.robots[static_cast<std::size_t>(robot)].present = true;
-    in.robots[static_cast<std::size_t>(robot)].X_FB = controller.KickoffPose(PlayerAt(robot), controller.state());
+    in.robots[static_cast<std::size_t>(robot)].X_FB =
+        controller.KickoffPose(PlayerAt(robot), controller.state());
   }
   in.p_F_ball = {0, 0, field.ball_radius};
   int events = 0;

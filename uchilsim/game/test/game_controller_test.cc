@@ -51,11 +51,13 @@ int Robot(Team team, int player) { return RobotIndex({team, player}); }
 /// placement at once and otherwise leaves robots and ball where the test puts them.
 class Match {
  public:
-  explicit Match(const GameController::Params& params = TestParams()) : controller(Field(), params) {
+  explicit Match(const GameController::Params& params = TestParams())
+      : controller(Field(), params) {
     // Everyone at the first half's kick-off poses, the ball on the centre spot.
     for (int robot = 0; robot < kNumRobots; ++robot) {
       in.robots[static_cast<std::size_t>(robot)].present = true;
-      in.robots[static_cast<std::size_t>(robot)].X_FB = controller.KickoffPose(PlayerAt(robot), controller.state());
+      in.robots[static_cast<std::size_t>(robot)].X_FB =
+          controller.KickoffPose(PlayerAt(robot), controller.state());
     }
     PlaceBall({0, 0});
   }
@@ -89,7 +91,9 @@ class Match {
   void StartPlaying() { RunUntil(Phase::kPlaying); }
 
   void PlaceBall(const Eigen::Vector2d& p) { in.p_F_ball = {p.x(), p.y(), Field().ball_radius}; }
-  void MoveRobot(int robot, const Eigen::Vector2d& p) { in.robots[static_cast<std::size_t>(robot)].X_FB.p = p; }
+  void MoveRobot(int robot, const Eigen::Vector2d& p) {
+    in.robots[static_cast<std::size_t>(robot)].X_FB.p = p;
+  }
   /// Puts every robot far from the ball so that nobody counts as touching it.
   void ClearTouches() { in.ball_contact = -1; }
 
@@ -136,8 +140,9 @@ TEST(GameController, RunsInitialReadySetPlayingForEachHalfThenFinishes) {
   EXPECT_EQ(match.state().seconds_remaining, 60);
   match.RunUntil(Phase::kFinished, 200);
   using P = Phase;
-  EXPECT_EQ(PhasesOf(match.log), (std::vector<P>{P::kInitial, P::kReady, P::kSet, P::kPlaying, P::kInitial,
-                                                 P::kReady, P::kSet, P::kPlaying, P::kFinished}));
+  EXPECT_EQ(PhasesOf(match.log),
+            (std::vector<P>{P::kInitial, P::kReady, P::kSet, P::kPlaying, P::kInitial, P::kReady,
+                            P::kSet, P::kPlaying, P::kFinished}));
   // Initial 1 s, Ready 5 s, Set 2 s, 60 s of play; then a 3 s break and again.
   std::vector<double> at;
   for (const GameEvent& e : match.log) {
@@ -288,7 +293,8 @@ TEST(GameController, ABallOverTheGoalLineOutsideThePostsIsOutAndPutBackAtTheDrop
   ASSERT_EQ(outs.size(), 1u);
   EXPECT_EQ(outs[0].team, Team::kRed);
   // 1 m back toward red's goal from the goal line, on the throw-in line of the left (+y) side.
-  const Eigen::Vector2d expected{f.length / 2 - params.out_setback, f.width / 2 - params.throw_in_inset};
+  const Eigen::Vector2d expected{f.length / 2 - params.out_setback,
+                                 f.width / 2 - params.throw_in_inset};
   EXPECT_NEAR((outs[0].placed_at - expected).norm(), 0, 1e-12);
   const auto balls = match.PlacementsOf(Placement::Kind::kPlaceBall);
   ASSERT_FALSE(balls.empty());
@@ -306,7 +312,8 @@ TEST(GameController, ABallOutOverAGoalLineByItsDefendersLandsOnTheNearestDropInP
   match.Tick();
   const auto outs = match.EventsOf(Kind::kBallOut);
   ASSERT_EQ(outs.size(), 1u);
-  const Eigen::Vector2d expected{f.length / 2 - params.out_end_inset, -(f.width / 2 - params.throw_in_inset)};
+  const Eigen::Vector2d expected{f.length / 2 - params.out_end_inset,
+                                 -(f.width / 2 - params.throw_in_inset)};
   EXPECT_NEAR((outs[0].placed_at - expected).norm(), 0, 1e-12);
 }
 
@@ -322,7 +329,8 @@ TEST(GameController, ABallOutOverASidelineIsPutBackOnTheThrowInLineSetBackToward
   match.Tick();
   auto outs = match.EventsOf(Kind::kBallOut);
   ASSERT_EQ(outs.size(), 1u);
-  EXPECT_NEAR((outs[0].placed_at - Eigen::Vector2d(0.5 + params.out_setback, throw_in_y)).norm(), 0, 1e-12);
+  EXPECT_NEAR((outs[0].placed_at - Eigen::Vector2d(0.5 + params.out_setback, throw_in_y)).norm(), 0,
+              1e-12);
   EXPECT_NE(ToString(outs[0]).find("last touched by blue"), std::string::npos);
 
   // A placement applied a tick late is not a second out.
@@ -340,8 +348,10 @@ TEST(GameController, ABallOutOverASidelineIsPutBackOnTheThrowInLineSetBackToward
   match.Tick();
   outs = match.EventsOf(Kind::kBallOut);
   ASSERT_EQ(outs.size(), 2u);
-  EXPECT_NEAR((outs[1].placed_at - Eigen::Vector2d(-(f.length / 2 - params.out_end_inset), -throw_in_y)).norm(), 0,
-              1e-12);
+  EXPECT_NEAR(
+      (outs[1].placed_at - Eigen::Vector2d(-(f.length / 2 - params.out_end_inset), -throw_in_y))
+          .norm(),
+      0, 1e-12);
 }
 
 TEST(GameController, WithNoContactGivenTheNearestRobotCloseToTheBallTouchedItLast) {
@@ -369,7 +379,9 @@ TEST(GameController, WithNoContactGivenTheNearestRobotCloseToTheBallTouchedItLas
   const auto out2 = untouched.EventsOf(Kind::kBallOut);
   ASSERT_EQ(out2.size(), 1u);
   EXPECT_FALSE(out2[0].team_known);
-  EXPECT_NEAR((out2[0].placed_at - Eigen::Vector2d(0.7, -(f.width / 2 - params.throw_in_inset))).norm(), 0, 1e-12);
+  EXPECT_NEAR(
+      (out2[0].placed_at - Eigen::Vector2d(0.7, -(f.width / 2 - params.throw_in_inset))).norm(), 0,
+      1e-12);
 }
 
 // ---- penalties ----
@@ -413,7 +425,9 @@ TEST(GameController, ARobotLeavingTheFieldIsRemovedForThirtySecondsAndPutBackOnT
   EXPECT_EQ(returns[0].robot, red3);
   // Red defends yellow (-x): its own half is -x; the ball is at the centre spot
   // (y >= 0), so the far sideline is the right one (-y); facing the field (+y).
-  EXPECT_NEAR((returns[0].X_F.p - Eigen::Vector2d(-params.return_from_halfway, -f.width / 2)).norm(), 0, 1e-12);
+  EXPECT_NEAR(
+      (returns[0].X_F.p - Eigen::Vector2d(-params.return_from_halfway, -f.width / 2)).norm(), 0,
+      1e-12);
   EXPECT_NEAR(returns[0].X_F.theta, kPi / 2, 1e-12);
   EXPECT_EQ(match.EventsOf(Kind::kPenaltyOver).size(), 1u);
   // Back on the field it is not penalised again.
@@ -425,10 +439,12 @@ TEST(GameController, AGoalieInItsGoalHasNotLeftTheField) {
   const FieldSpec& f = Field();
   Match match;
   match.StartPlaying();
-  match.MoveRobot(Robot(Team::kBlue, 1), {f.length / 2 + f.goal_depth / 2, 0});  // inside the sky-blue goal
+  match.MoveRobot(Robot(Team::kBlue, 1),
+                  {f.length / 2 + f.goal_depth / 2, 0});  // inside the sky-blue goal
   match.RunFor(1);
   EXPECT_TRUE(match.EventsOf(Kind::kPenalty).empty());
-  match.MoveRobot(Robot(Team::kBlue, 1), {f.length / 2 + f.goal_depth / 2, f.goal_width / 2 + 0.05});  // beside it
+  match.MoveRobot(Robot(Team::kBlue, 1),
+                  {f.length / 2 + f.goal_depth / 2, f.goal_width / 2 + 0.05});  // beside it
   match.Tick();
   EXPECT_EQ(match.state().penalties[Robot(Team::kBlue, 1)].penalty, Penalty::kLeavingField);
 }
@@ -438,11 +454,13 @@ TEST(GameController, AFieldPlayerInItsOwnPenaltyAreaIsAnIllegalDefenderButTheGoa
   Match match;
   match.StartPlaying();
   // First half: blue defends sky-blue (+x). Its goalie stands in the area all along.
-  const int blue1 = Robot(Team::kBlue, 1), blue3 = Robot(Team::kBlue, 3), blue4 = Robot(Team::kBlue, 4);
+  const int blue1 = Robot(Team::kBlue, 1), blue3 = Robot(Team::kBlue, 3),
+            blue4 = Robot(Team::kBlue, 4);
   const int red4 = Robot(Team::kRed, 4);
   ASSERT_TRUE(match.controller.InPenaltyArea(Goal::kSkyBlue, match.in.robots[blue1].X_FB.p));
-  match.MoveRobot(blue4, {f.length / 2 - f.penalty_area_depth - 0.02, 0.0});  // just in front of the area
-  match.MoveRobot(red4, {f.length / 2 - 0.3, -0.3});                         // in the opponents' area: allowed
+  match.MoveRobot(blue4,
+                  {f.length / 2 - f.penalty_area_depth - 0.02, 0.0});  // just in front of the area
+  match.MoveRobot(red4, {f.length / 2 - 0.3, -0.3});  // in the opponents' area: allowed
   match.RunFor(1);
   EXPECT_TRUE(match.EventsOf(Kind::kPenalty).empty());
   match.MoveRobot(blue3, {f.length / 2 - 0.3, f.penalty_area_width / 2 - 0.05});
@@ -526,7 +544,8 @@ TEST(GameController, TheGameStateMessageCarriesPhaseHalfClockKickoffScoreGoalsAn
   EXPECT_EQ(msg.utime, 123456789);
   EXPECT_EQ(msg.phase, +game_state_t::PHASE_PLAYING);
   EXPECT_EQ(msg.half, 1);
-  EXPECT_EQ(msg.seconds_remaining, 60 - 5 - 2);  // 5.008 + 2.016 s played: 52.976 s left, rounded up
+  EXPECT_EQ(msg.seconds_remaining,
+            60 - 5 - 2);  // 5.008 + 2.016 s played: 52.976 s left, rounded up
   EXPECT_EQ(msg.kickoff_team, +uchile_msgs::team_message_t::TEAM_BLUE);
   EXPECT_EQ(msg.score[uchile_msgs::team_message_t::TEAM_BLUE], 0);
   EXPECT_EQ(msg.score[uchile_msgs::team_message_t::TEAM_RED], 1);
@@ -534,7 +553,8 @@ TEST(GameController, TheGameStateMessageCarriesPhaseHalfClockKickoffScoreGoalsAn
   for (int team = 0; team < 2; ++team) {
     for (int player = 1; player <= 4; ++player) {
       const bool blue4 = team == +uchile_msgs::team_message_t::TEAM_BLUE && player == 4;
-      EXPECT_EQ(msg.penalty[team][player - 1], blue4 ? +game_state_t::PENALTY_LEAVING_FIELD : +game_state_t::PENALTY_NONE);
+      EXPECT_EQ(msg.penalty[team][player - 1],
+                blue4 ? +game_state_t::PENALTY_LEAVING_FIELD : +game_state_t::PENALTY_NONE);
       EXPECT_EQ(msg.penalty_seconds[team][player - 1], blue4 ? 28 : 0);
     }
   }
@@ -584,8 +604,8 @@ TEST(GameController, TimeGoingBackwardsIsRefused) {
 // ---- parameters ----
 
 TEST(GameControllerParams, TheDefaultsFileHoldsTheBuiltInDefaults) {
-  const auto params = LoadParams<GameController::Params>(ConfigPath(kRoot / "config", "", ""), "game_controller",
-                                                         nullptr);
+  const auto params = LoadParams<GameController::Params>(ConfigPath(kRoot / "config", "", ""),
+                                                         "game_controller", nullptr);
   const GameController::Params builtin;
   EXPECT_EQ(params.half_duration, builtin.half_duration);
   EXPECT_EQ(params.number_of_halves, builtin.number_of_halves);
@@ -629,32 +649,43 @@ std::string ParamsError(const std::string& yaml) {
 
 TEST(GameControllerParams, BadValuesAreErrorsNamingFileAndKey) {
   EXPECT_EQ(ParamsError("half_duration: 300\npenalty: {duration: 10}"), "");
-  EXPECT_NE(ParamsError("half_length: 300").find("gc.yaml: half_length: unknown key"), std::string::npos);
-  EXPECT_NE(ParamsError("penalty: {time: 3}").find("gc.yaml: penalty.time: unknown key"), std::string::npos);
-  EXPECT_NE(ParamsError("half_duration: ten").find("gc.yaml: half_duration: expected a number"), std::string::npos);
+  EXPECT_NE(ParamsError("half_length: 300").find("gc.yaml: half_length: unknown key"),
+            std::string::npos);
+  EXPECT_NE(ParamsError("penalty: {time: 3}").find("gc.yaml: penalty.time: unknown key"),
+            std::string::npos);
+  EXPECT_NE(ParamsError("half_duration: ten").find("gc.yaml: half_duration: expected a number"),
+            std::string::npos);
   EXPECT_NE(ParamsError("half_duration: 0").find("gc.yaml: half_duration: expected a number > 0"),
             std::string::npos);
-  EXPECT_NE(ParamsError("penalty: {duration: -1}").find("gc.yaml: penalty.duration"), std::string::npos);
-  EXPECT_NE(ParamsError("first_kickoff_team: green").find("gc.yaml: first_kickoff_team: expected blue or red"),
+  EXPECT_NE(ParamsError("penalty: {duration: -1}").find("gc.yaml: penalty.duration"),
             std::string::npos);
-  EXPECT_NE(ParamsError("kickoff_placement: never").find("kickoff_placement: expected always or illegal_only"),
+  EXPECT_NE(ParamsError("first_kickoff_team: green")
+                .find("gc.yaml: first_kickoff_team: expected blue or red"),
             std::string::npos);
-  EXPECT_NE(ParamsError("kickoff: {other_team: {player5: {x: -1, y: 0}}}").find("player5: unknown key"),
+  EXPECT_NE(ParamsError("kickoff_placement: never")
+                .find("kickoff_placement: expected always or illegal_only"),
             std::string::npos);
+  EXPECT_NE(
+      ParamsError("kickoff: {other_team: {player5: {x: -1, y: 0}}}").find("player5: unknown key"),
+      std::string::npos);
 }
 
 TEST(GameControllerParams, IllegalKickoffPosesAreErrorsNamingThePlayer) {
   const std::string inside = ParamsError("kickoff: {other_team: {player2: {x: -0.1, y: 0}}}");
-  EXPECT_NE(inside.find("gc.yaml: kickoff.other_team.player2: (-0.100000, 0.000000) m in W is not a legal "
-                        "kick-off position: inside the centre circle"),
+  EXPECT_NE(inside.find(
+                "gc.yaml: kickoff.other_team.player2: (-0.100000, 0.000000) m in W is not a legal "
+                "kick-off position: inside the centre circle"),
             std::string::npos)
       << inside;
-  EXPECT_NE(ParamsError("kickoff: {kicking_team: {player3: {x: 0.5, y: 0}}}").find("opponents' half"),
-            std::string::npos);
-  EXPECT_NE(ParamsError("kickoff: {kicking_team: {player4: {x: -2.5, y: 0}}}").find("own penalty area"),
-            std::string::npos);
-  EXPECT_NE(ParamsError("kickoff: {kicking_team: {player3: {x: -1, y: 2.5}}}").find("off the field"),
-            std::string::npos);
+  EXPECT_NE(
+      ParamsError("kickoff: {kicking_team: {player3: {x: 0.5, y: 0}}}").find("opponents' half"),
+      std::string::npos);
+  EXPECT_NE(
+      ParamsError("kickoff: {kicking_team: {player4: {x: -2.5, y: 0}}}").find("own penalty area"),
+      std::string::npos);
+  EXPECT_NE(
+      ParamsError("kickoff: {kicking_team: {player3: {x: -1, y: 2.5}}}").find("off the field"),
+      std::string::npos);
   // The goalie may stand in its penalty area.
   EXPECT_EQ(ParamsError("kickoff: {kicking_team: {player1: {x: -2.6, y: 0.1}}}"), "");
 }

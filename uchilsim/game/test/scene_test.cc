@@ -32,7 +32,8 @@ std::string ErrorOf(const std::string& yaml) {
 TEST(Scene, TheKickoffSceneFileIsTheDefaultKickoffPlacementForTheFirstHalf) {
   const Scene scene = LoadScene(kRoot / "config/scenes/kickoff.yaml", Field());
   const GameController::Params defaults;
-  const Scene expected = KickoffScene(defaults, defaults.first_kickoff_team, defaults.blue_defends_first_half, 4);
+  const Scene expected =
+      KickoffScene(defaults, defaults.first_kickoff_team, defaults.blue_defends_first_half, 4);
   ASSERT_EQ(scene.robots.size(), 8u);
   ASSERT_EQ(expected.robots.size(), 8u);
   for (const SceneRobot& want : expected.robots) {
@@ -55,9 +56,13 @@ TEST(Scene, AppliedAsKickoffPlacementTheSceneFileGivesTheDefaultParams) {
   ApplyKickoffScene(scene, Team::kBlue, Goal::kSkyBlue, &params);
   const GameController::Params defaults;
   for (std::size_t i = 0; i < kPlayersPerTeam; ++i) {
-    EXPECT_NEAR((params.kickoff_kicking_team[i].p - defaults.kickoff_kicking_team[i].p).norm(), 0, 1e-12);
-    EXPECT_NEAR(WrapAngle(params.kickoff_kicking_team[i].theta - defaults.kickoff_kicking_team[i].theta), 0, 1e-12);
-    EXPECT_NEAR((params.kickoff_other_team[i].p - defaults.kickoff_other_team[i].p).norm(), 0, 1e-12);
+    EXPECT_NEAR((params.kickoff_kicking_team[i].p - defaults.kickoff_kicking_team[i].p).norm(), 0,
+                1e-12);
+    EXPECT_NEAR(
+        WrapAngle(params.kickoff_kicking_team[i].theta - defaults.kickoff_kicking_team[i].theta), 0,
+        1e-12);
+    EXPECT_NEAR((params.kickoff_other_team[i].p - defaults.kickoff_other_team[i].p).norm(), 0,
+                1e-12);
   }
 }
 
@@ -84,7 +89,8 @@ TEST(Scene, KickoffScenesForOneToFourRobotsASideAreValidAndLegal) {
 
 TEST(Scene, SavedAndLoadedBackIsTheSameScene) {
   Scene scene;
-  scene.robots.push_back({"red3", "ERS-210", {{0.1 + 0.2, -1.0 / 3.0}, 2.0 / 3.0 * std::numbers::pi}});
+  scene.robots.push_back(
+      {"red3", "ERS-210", {{0.1 + 0.2, -1.0 / 3.0}, 2.0 / 3.0 * std::numbers::pi}});
   scene.robots.push_back({"blue1", "ERS-7", {{2.9, 1.99}, -0.1}});
   scene.ball = SceneBall{{-2.95, 1.0 / 7.0}, {0.5, -1e-3}};
   const auto file = std::filesystem::temp_directory_path() / "uchile_scene_round_trip.yaml";
@@ -102,7 +108,8 @@ TEST(Scene, AnEmptySceneAndOneWithoutBallLoad) {
   EXPECT_EQ(scene.robots[0].model, "ERS-7");
   EXPECT_EQ(scene.robots[0].X_FR.theta, 0.0);
   EXPECT_FALSE(scene.ball);
-  EXPECT_EQ(ParseScene("ball: {x: 1, y: 2}", "inline.yaml", Field()).ball->v_F, Eigen::Vector2d::Zero());
+  EXPECT_EQ(ParseScene("ball: {x: 1, y: 2}", "inline.yaml", Field()).ball->v_F,
+            Eigen::Vector2d::Zero());
 }
 
 TEST(Scene, AnUnknownKeyIsAnErrorNamingFileAndKey) {
@@ -114,7 +121,8 @@ TEST(Scene, AnUnknownKeyIsAnErrorNamingFileAndKey) {
 
 TEST(Scene, AWrongTypeIsAnErrorNamingTheKey) {
   const std::string error = ErrorOf("robots: {red2: {x: left, y: 0}}");
-  EXPECT_NE(error.find("inline.yaml: robots.red2.x: expected a number"), std::string::npos) << error;
+  EXPECT_NE(error.find("inline.yaml: robots.red2.x: expected a number"), std::string::npos)
+      << error;
   EXPECT_NE(ErrorOf("ball: {x: 0}").find("ball.y: required key is missing"), std::string::npos);
   EXPECT_NE(ErrorOf("robots: [blue1]").find("robots: expected a mapping"), std::string::npos);
 }
@@ -122,10 +130,12 @@ TEST(Scene, AWrongTypeIsAnErrorNamingTheKey) {
 TEST(Scene, RobotNamesAndModelsAreChecked) {
   for (const char* name : {"blue5", "blue0", "green1", "red", "Blue1", "red12"}) {
     const std::string error = ErrorOf(std::string("robots: {") + name + ": {x: 0, y: 0}}");
-    EXPECT_NE(error.find(std::string("robots.") + name + ": not a robot name"), std::string::npos) << error;
+    EXPECT_NE(error.find(std::string("robots.") + name + ": not a robot name"), std::string::npos)
+        << error;
   }
   const std::string error = ErrorOf("robots: {red4: {model: ERS-220, x: 0, y: 0}}");
-  EXPECT_NE(error.find("robots.red4.model: 'ERS-220' is not a robot model"), std::string::npos) << error;
+  EXPECT_NE(error.find("robots.red4.model: 'ERS-220' is not a robot model"), std::string::npos)
+      << error;
 }
 
 TEST(Scene, PositionsMustLieOnTheCarpet) {
