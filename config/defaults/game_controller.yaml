@@ -34,13 +34,16 @@ kickoff:
     player3: {x: -1.20, y: 0.80, theta: 0.0}
     player4: {x: -1.40, y: -0.60, theta: 0.0}
 
-# Ball out (all of the ball beyond a sideline or goal line, not a goal): the
-# ball goes on the throw-in line `throw_in_inset` inside the sideline on the
+# Ball out (all of the ball beyond a sideline or goal line, not a goal). Rule
+# `throw_in`: the ball goes on the throw-in line `throw_in_inset` inside the sideline on the
 # side where it left, `setback` from where it left toward the goal of the team
 # that touched it last, and no nearer than `end_inset` to a goal line (so an
 # out over a goal line lands on a drop-in point (+-(L/2 - end_inset),
-# +-(W/2 - throw_in_inset))). [U: rUNSWift 2005 DROPIN_OFFSET_X 40 / _Y 100 cm]
+# +-(W/2 - throw_in_inset))). Rule `nearest_drop_in`: the ball goes on the
+# drop-in point nearest to where it left, whoever touched it last.
+# [U: rUNSWift 2005 DROPIN_OFFSET_X 40 / _Y 100 cm]
 ball_out:
+  rule: throw_in            # throw_in | nearest_drop_in
   throw_in_inset: 0.40      # m inside the sideline
   setback: 1.0              # m toward the offending team's own goal
   end_inset: 1.0            # m from the goal lines at least

@@ -208,6 +208,22 @@ bool GameController::InPenaltyArea(Goal goal, const Eigen::Vector2d& p_F) const 
   return InPenaltyAreaAt(field_, GoalSide(goal), params_.illegal_defender_margin, p_F);
 }
 
+Eigen::Vector2d GameController::BallOutPlacement(const Eigen::Vector2d& p_F_out, int last_touch,
+                                                 const GameState& state) const {
+  const double x_max = field_.length / 2 - params_.out_end_inset;
+  const double y_side = p_F_out.y() >= 0 ? 1.0 : -1.0;
+  const double y = y_side * (field_.width / 2 - params_.throw_in_inset);
+  if (params_.ball_out_rule == BallOutRule::kNearestDropIn) {
+    return {p_F_out.x() >= 0 ? x_max : -x_max, y};
+  }
+  // Throw-in: from where it left, set back toward the offending team's own goal.
+  double x = std::clamp(p_F_out.x(), -field_.length / 2, field_.length / 2);
+  if (last_touch >= 0) {
+    x += params_.out_setback * GoalSide(state.Defends(PlayerAt(last_touch).team));
+  }
+  return {std::clamp(x, -x_max, x_max), y};
+}
+
 void GameController::StartHalf(int half) {
   state_.half = half;
   const bool odd = half % 2 == 1;
@@ -360,19 +376,13 @@ void GameController::PlayingRules(const Inputs& inputs, Output* output) {
     SetPhase(Phase::kReady, inputs.utime, output);
     return;
   } else if (!in) {
-    const double x_cross = std::clamp(ball.x(), -f.length / 2, f.length / 2);
-    double x = x_cross;
-    if (last_touch_ >= 0)
-      x += params_.out_setback * GoalSide(state_.Defends(PlayerAt(last_touch_).team));
-    const double x_max = f.length / 2 - params_.out_end_inset;
-    x = std::clamp(x, -x_max, x_max);
-    const double y = (ball.y() >= 0 ? 1.0 : -1.0) * (f.width / 2 - params_.throw_in_inset);
-    output->placements.push_back({Placement::Kind::kPlaceBall, -1, {{x, y}, 0.0}});
+    const Eigen::Vector2d placed = BallOutPlacement(ball, last_touch_, state_);
+    output->placements.push_back({Placement::Kind::kPlaceBall, -1, {placed, 0.0}});
     GameEvent e = Event(GameEvent::Kind::kBallOut, inputs.utime);
     e.team_known = last_touch_ >= 0;
     if (e.team_known) e.team = PlayerAt(last_touch_).team;
     e.where = ball;
-    e.placed_at = {x, y};
+    e.placed_at = placed;
     output->events.push_back(e);
     ball_out_ = true;
   }
@@ -574,6 +584,15 @@ void ReadParams(ParamReader& reader, GameController::Params* params) {
   }
   if (reader.Has("ball_out")) {
     ParamReader& out = reader.Child("ball_out");
+    using OutRule = GameController::BallOutRule;
+    ReadEnum<OutRule>(
+        out, "rule", "throw_in or nearest_drop_in",
+        [](std::string_view text) -> std::optional<OutRule> {
+          if (text == "throw_in") return OutRule::kThrowIn;
+          if (text == "nearest_drop_in") return OutRule::kNearestDropIn;
+          return std::nullopt;
+        },
+        &params->ball_out_rule);
     out.Read("throw_in_inset", &params->throw_in_inset);
     out.Read("setback", &params->out_setback);
     out.Read("end_inset", &params->out_end_inset);

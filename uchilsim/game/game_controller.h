@@ -121,6 +121,13 @@ class GameController {
     kIllegalOnly,  ///< at Set only robots not at a legal kick-off position are moved
   };
 
+  enum class BallOutRule : std::int8_t {
+    /// On the throw-in line, set back toward the offenders' goal (Params below).
+    kThrowIn,
+    /// On the drop-in point nearest to where the ball left, whoever touched it.
+    kNearestDropIn,
+  };
+
   struct Params {
     /// Where these values came from, for error messages (ReadParams sets the file).
     std::string source = "game_controller (built-in defaults)";
@@ -150,11 +157,14 @@ class GameController {
     TeamPlacement kickoff_kicking_team = DefaultKickingTeam();
     TeamPlacement kickoff_other_team = DefaultOtherTeam();
 
-    /// Ball out: put back on the throw-in line `throw_in_inset` [m] inside the
-    /// sideline on the side where it left, `out_setback` [m] from where it left
-    /// toward the goal of the team that touched it last, and no nearer than
-    /// `out_end_inset` [m] to a goal line (so an out over a goal line lands on
-    /// one of the four drop-in points (+-(L/2 - end_inset), +-(W/2 - inset))).
+    /// Ball out, kThrowIn: put back on the throw-in line `throw_in_inset` [m]
+    /// inside the sideline on the side where it left, `out_setback` [m] from
+    /// where it left toward the goal of the team that touched it last, and no
+    /// nearer than `out_end_inset` [m] to a goal line (so an out over a goal
+    /// line lands on one of the four drop-in points
+    /// (+-(L/2 - end_inset), +-(W/2 - throw_in_inset))). kNearestDropIn: on
+    /// the drop-in point nearest to where it left.
+    BallOutRule ball_out_rule = BallOutRule::kThrowIn;
     double throw_in_inset = 0.40;
     double out_setback = 1.0;
     double out_end_inset = 1.0;
@@ -230,6 +240,10 @@ class GameController {
   bool LeftTheField(const Eigen::Vector2d& p_F) const;
   /// True if `p_F` is far enough inside the penalty area in front of `goal`.
   bool InPenaltyArea(Goal goal, const Eigen::Vector2d& p_F) const;
+  /// Where the ball is put back after leaving the field at `p_F_out`, with
+  /// robot `last_touch` (RobotIndex, -1: nobody) touching it last.
+  Eigen::Vector2d BallOutPlacement(const Eigen::Vector2d& p_F_out, int last_touch,
+                                   const GameState& state) const;
 
  private:
   struct RobotState {

@@ -27,6 +27,8 @@ const std::filesystem::path kRoot(UCHILE_SOURCE_ROOT);
 constexpr std::int64_t kTickUs = 8000;
 constexpr double kPi = std::numbers::pi;
 
+std::string ParamsErrorFor(const std::string& yaml);
+
 const FieldSpec& Field() {
   static const FieldSpec field = FieldSpec::Load(kRoot / "models/field/field_2005.yaml");
   return field;
@@ -384,6 +386,24 @@ TEST(GameController, WithNoContactGivenTheNearestRobotCloseToTheBallTouchedItLas
       1e-12);
 }
 
+TEST(GameController, WithTheNearestDropInRuleTheBallGoesToTheNearestDropInPoint) {
+  const FieldSpec& f = Field();
+  GameController::Params params = TestParams();
+  params.ball_out_rule = GameController::BallOutRule::kNearestDropIn;
+  Match match(params);
+  match.StartPlaying();
+  match.in.ball_contact = Robot(Team::kBlue, 3);  // ignored by this rule
+  match.PlaceBall({-0.5, f.width / 2 + f.ball_radius + 0.01});
+  match.Tick();
+  const auto outs = match.EventsOf(Kind::kBallOut);
+  ASSERT_EQ(outs.size(), 1u);
+  const Eigen::Vector2d drop_in{-(f.length / 2 - params.out_end_inset),
+                                f.width / 2 - params.throw_in_inset};
+  EXPECT_NEAR((outs[0].placed_at - drop_in).norm(), 0, 1e-12);
+  EXPECT_NE(ParamsErrorFor("ball_out: {rule: corner}").find("ball_out.rule: expected throw_in or"),
+            std::string::npos);
+}
+
 // ---- penalties ----
 
 TEST(GameController, ARobotLeavingTheFieldIsRemovedForThirtySecondsAndPutBackOnTheSideline) {
@@ -621,6 +641,7 @@ TEST(GameControllerParams, TheDefaultsFileHoldsTheBuiltInDefaults) {
     EXPECT_EQ(params.kickoff_kicking_team[i], builtin.kickoff_kicking_team[i]) << i;
     EXPECT_EQ(params.kickoff_other_team[i], builtin.kickoff_other_team[i]) << i;
   }
+  EXPECT_EQ(params.ball_out_rule, builtin.ball_out_rule);
   EXPECT_EQ(params.throw_in_inset, builtin.throw_in_inset);
   EXPECT_EQ(params.out_setback, builtin.out_setback);
   EXPECT_EQ(params.out_end_inset, builtin.out_end_inset);
@@ -634,7 +655,7 @@ TEST(GameControllerParams, TheDefaultsFileHoldsTheBuiltInDefaults) {
   EXPECT_NO_THROW((GameController{Field(), params}));
 }
 
-std::string ParamsError(const std::string& yaml) {
+std::string ParamsErrorFor(const std::string& yaml) {
   try {
     ParamReader reader = ParamReader::FromString(yaml, "gc.yaml");
     GameController::Params params;
@@ -648,46 +669,47 @@ std::string ParamsError(const std::string& yaml) {
 }
 
 TEST(GameControllerParams, BadValuesAreErrorsNamingFileAndKey) {
-  EXPECT_EQ(ParamsError("half_duration: 300\npenalty: {duration: 10}"), "");
-  EXPECT_NE(ParamsError("half_length: 300").find("gc.yaml: half_length: unknown key"),
+  EXPECT_EQ(ParamsErrorFor("half_duration: 300\npenalty: {duration: 10}"), "");
+  EXPECT_NE(ParamsErrorFor("half_length: 300").find("gc.yaml: half_length: unknown key"),
             std::string::npos);
-  EXPECT_NE(ParamsError("penalty: {time: 3}").find("gc.yaml: penalty.time: unknown key"),
+  EXPECT_NE(ParamsErrorFor("penalty: {time: 3}").find("gc.yaml: penalty.time: unknown key"),
             std::string::npos);
-  EXPECT_NE(ParamsError("half_duration: ten").find("gc.yaml: half_duration: expected a number"),
-            std::string::npos);
-  EXPECT_NE(ParamsError("half_duration: 0").find("gc.yaml: half_duration: expected a number > 0"),
-            std::string::npos);
-  EXPECT_NE(ParamsError("penalty: {duration: -1}").find("gc.yaml: penalty.duration"),
-            std::string::npos);
-  EXPECT_NE(ParamsError("first_kickoff_team: green")
-                .find("gc.yaml: first_kickoff_team: expected blue or red"),
-            std::string::npos);
-  EXPECT_NE(ParamsError("kickoff_placement: never")
-                .find("kickoff_placement: expected always or illegal_only"),
+  EXPECT_NE(ParamsErrorFor("half_duration: ten").find("gc.yaml: half_duration: expected a number"),
             std::string::npos);
   EXPECT_NE(
-      ParamsError("kickoff: {other_team: {player5: {x: -1, y: 0}}}").find("player5: unknown key"),
+      ParamsErrorFor("half_duration: 0").find("gc.yaml: half_duration: expected a number > 0"),
       std::string::npos);
+  EXPECT_NE(ParamsErrorFor("penalty: {duration: -1}").find("gc.yaml: penalty.duration"),
+            std::string::npos);
+  EXPECT_NE(ParamsErrorFor("first_kickoff_team: green")
+                .find("gc.yaml: first_kickoff_team: expected blue or red"),
+            std::string::npos);
+  EXPECT_NE(ParamsErrorFor("kickoff_placement: never")
+                .find("kickoff_placement: expected always or illegal_only"),
+            std::string::npos);
+  EXPECT_NE(ParamsErrorFor("kickoff: {other_team: {player5: {x: -1, y: 0}}}")
+                .find("player5: unknown key"),
+            std::string::npos);
 }
 
 TEST(GameControllerParams, IllegalKickoffPosesAreErrorsNamingThePlayer) {
-  const std::string inside = ParamsError("kickoff: {other_team: {player2: {x: -0.1, y: 0}}}");
+  const std::string inside = ParamsErrorFor("kickoff: {other_team: {player2: {x: -0.1, y: 0}}}");
   EXPECT_NE(inside.find(
                 "gc.yaml: kickoff.other_team.player2: (-0.100000, 0.000000) m in W is not a legal "
                 "kick-off position: inside the centre circle"),
             std::string::npos)
       << inside;
   EXPECT_NE(
-      ParamsError("kickoff: {kicking_team: {player3: {x: 0.5, y: 0}}}").find("opponents' half"),
+      ParamsErrorFor("kickoff: {kicking_team: {player3: {x: 0.5, y: 0}}}").find("opponents' half"),
       std::string::npos);
+  EXPECT_NE(ParamsErrorFor("kickoff: {kicking_team: {player4: {x: -2.5, y: 0}}}")
+                .find("own penalty area"),
+            std::string::npos);
   EXPECT_NE(
-      ParamsError("kickoff: {kicking_team: {player4: {x: -2.5, y: 0}}}").find("own penalty area"),
-      std::string::npos);
-  EXPECT_NE(
-      ParamsError("kickoff: {kicking_team: {player3: {x: -1, y: 2.5}}}").find("off the field"),
+      ParamsErrorFor("kickoff: {kicking_team: {player3: {x: -1, y: 2.5}}}").find("off the field"),
       std::string::npos);
   // The goalie may stand in its penalty area.
-  EXPECT_EQ(ParamsError("kickoff: {kicking_team: {player1: {x: -2.6, y: 0.1}}}"), "");
+  EXPECT_EQ(ParamsErrorFor("kickoff: {kicking_team: {player1: {x: -2.6, y: 0.1}}}"), "");
 }
 
 }  // namespace
