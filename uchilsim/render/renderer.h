@@ -1,0 +1,130 @@
+#pragma once
+// Renderer: off-screen OpenGL (OSMesa, llvmpipe) images of the simulated
+// scene: robot camera frames (RGB, then CameraModel and RgbToYuvPlanar for the
+// wire), ground-truth colour-class images, and overview pictures in the render
+// modes of the UChile1 2005 technical report §6.4 item 5.
+//
+// Frames (docs/frames.md): F the field (origin at the centre spot, +x toward
+// the sky-blue goal, +z up); L a link; G a visual's geometry (X_LG in the
+// Description); C a camera, optical: +z out of the lens, +x right, +y down.
+//
+// Projection: an ideal pinhole with the principal point at the image centre,
+//   u = W/2 + fx x_C / z_C,  fx = (W/2) / tan(horizontal_fov / 2),
+//   v = H/2 + fy y_C / z_C,  fy = (H/2) / tan(vertical_fov / 2),
+// in pixel units where pixel (i, j) covers [i, i+1) x [j, j+1), so its centre
+// is at (i + 0.5, j + 0.5). Row 0 of an image is the top row.
+//
+// Geometry: boxes, spheres and cylinders are tessellated here; meshes (OBJ,
+// anything assimp reads) are loaded with their normals (generated if absent)
+// and scaled by mesh_scale. Colour comes from Visual::rgba (a mesh's own
+// material colours are ignored). Each geometry is uploaded once into display
+// lists and shared between bodies (8 robots of one model upload each mesh once).
+//
+// Lighting (solid mode): global ambient + one directional light, no specular,
+// so a surface of colour c facing the light shows c * (ambient + diffuse * cos).
+// Background (beyond the carpet): RendererOptions::background_rgb, dark grey.
+//
+// Team jackets: in a body added with a tint, every visual whose material is
+// "robot_body" has its rgba multiplied by the tint (give robot_body a near-white
+// colour in the URDF to show the team colour clearly), and its colour class
+// becomes kRed if the tint's red component is at least its blue one, else kBlue.
+//
+// Threads: a Renderer owns one OSMesa context; create it and call every method
+// on one thread. Several Renderers may live on one thread (each call makes its
+// own context current).
+//
+// Errors: set-up (the constructor, AddBody) throws std::runtime_error when
+// OSMesa fails or a mesh cannot be read, naming the file. Per-frame calls throw
+// std::invalid_argument only for programming errors (unknown body, wrong
+// number of poses, a camera spec without a size or field of view).
+// Allocation per frame: none once images and the framebuffer have their size
+// (the framebuffer grows to the largest camera rendered so far).
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/robot_model.h"
+#include "uchilsim/model/description.h"
+#include "uchilsim/render/image.h"
+
+namespace uchile::sim {
+
+/// The render modes of the overview camera (report §6.4 item 5).
+enum class RenderMode {
+  kSolid,          ///< filled and lit
+  kWireframe,      ///< triangle edges, unlit
+  kBoundingBoxes,  ///< each visual's box in its geometry frame, unlit edges
+  kPoints,         ///< triangle vertices as 2 px points, unlit
+};
+/// "solid", "wireframe", "bounding_boxes", "points"; throws std::invalid_argument otherwise.
+RenderMode RenderModeFromName(const std::string& name);
+
+struct RendererOptions {
+  int width_px = 208;   ///< initial framebuffer size; grows when a larger camera is rendered
+  int height_px = 160;
+  Eigen::Vector3d toward_light_F{0.25, 0.35, 1.0};   ///< direction toward the light (any length)
+  double ambient = 0.55;                             ///< global ambient intensity, 0..1
+  double diffuse = 0.45;                             ///< directional light intensity, 0..1
+  Eigen::Vector3d background_rgb{0.25, 0.25, 0.25};  ///< 0..1, neutral dark grey
+  double near_clip = 0.005;                          ///< [m]
+  double far_clip = 100.0;                           ///< [m]
+  int sphere_slices = 32, sphere_stacks = 16;        ///< tessellation
+  int cylinder_slices = 32;
+};
+
+struct BodyId {
+  int index = -1;
+  bool operator==(const BodyId&) const = default;
+};
+
+class Renderer {
+ public:
+  explicit Renderer(const RendererOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Uploads the visuals of every link of `description` (set-up; allocates).
+  /// Its links start at the identity pose, visible. `instance_name` must be
+  /// unique ("blue1", "ball", "field").
+  BodyId AddBody(const Description& description, const std::string& instance_name,
+                 std::optional<Eigen::Vector4d> tint = std::nullopt);
+  /// One pose per link, in Description::links order: X_FL, link L in F.
+  void SetLinkPoses(BodyId body, const std::vector<Eigen::Isometry3d>& X_FL);
+  /// A hidden body is not drawn (e.g. a robot's own head in its camera).
+  void SetVisible(BodyId body, bool visible);
+  /// The body added under `instance_name`, or nullopt.
+  std::optional<BodyId> FindBody(const std::string& instance_name) const;
+
+  /// Renders the scene seen from camera C at X_FC with the spec's size and
+  /// fields of view into `image` (resized to the spec).
+  void RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, RgbImage* image,
+                    RenderMode mode = RenderMode::kSolid);
+  /// Ground truth: each pixel the ColorClass of the visual seen there (flat,
+  /// unlit, no camera model); kBackground (0) where nothing is.
+  void RenderClasses(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, ClassImage* image);
+  /// Clears to the background and reads the image back, drawing nothing: the
+  /// fixed cost of a frame (the benchmark's baseline).
+  void RenderClearOnly(const CameraSpec& camera, RgbImage* image);
+
+  /// Triangles uploaded so far (shared geometry counted once).
+  long UploadedTriangles() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A free camera for overview pictures: `width_px` x `height_px`, square
+/// pixels, the vertical field of view following from the aspect ratio.
+CameraSpec OverviewCamera(int width_px, int height_px, double horizontal_fov);
+
+/// The pose X_FC of an optical camera at p_FEye looking at p_FTarget, with
+/// image "up" (-y_C) toward `up_F` as far as possible.
+Eigen::Isometry3d LookAt(const Eigen::Vector3d& p_FEye, const Eigen::Vector3d& p_FTarget,
+                         const Eigen::Vector3d& up_F = Eigen::Vector3d::UnitZ());
+
+}  // namespace uchile::sim

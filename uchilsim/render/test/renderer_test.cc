@@ -1,0 +1,420 @@
+// The renderer on the 2005 field and ball (models/field/field_2005.yaml),
+// seen from cameras at known poses in the field frame F (origin at the centre
+// spot, +x toward the sky-blue goal, +z up; lengths in metres). Pixel
+// coordinates: pixel (i, j) covers [i, i+1) x [j, j+1), row 0 at the top.
+#include "uchilsim/render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "uchilsim/model/field.h"
+
+namespace uchile::sim {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+const std::filesystem::path kFieldFile = std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/field/field_2005.yaml";
+
+CameraSpec Ers7Camera() {  // robot-and-field-data.md §1.7
+  CameraSpec c;
+  c.width_px = 208;
+  c.height_px = 160;
+  c.horizontal_fov = 56.9 * kDeg;
+  c.vertical_fov = 45.2 * kDeg;
+  c.frame_rate = 30;
+  return c;
+}
+
+CameraSpec Ers210Camera() {  // robot-and-field-data.md §2
+  CameraSpec c;
+  c.width_px = 176;
+  c.height_px = 144;
+  c.horizontal_fov = 57.6 * kDeg;
+  c.vertical_fov = 47.8 * kDeg;
+  c.frame_rate = 25;
+  return c;
+}
+
+// The optical camera frame C at p_FEye looking at p_FTarget, built here
+// independently of LookAt: z_C forward, x_C right (horizontal), y_C down.
+Eigen::Isometry3d CameraAt(const Eigen::Vector3d& p_FEye, const Eigen::Vector3d& p_FTarget) {
+  const Eigen::Vector3d z = (p_FTarget - p_FEye).normalized();
+  const Eigen::Vector3d x = Eigen::Vector3d(z.y(), -z.x(), 0).normalized();  // z x up, for up = +z
+  Eigen::Isometry3d X_FC = Eigen::Isometry3d::Identity();
+  X_FC.linear() << x, z.cross(x), z;
+  X_FC.translation() = p_FEye;
+  return X_FC;
+}
+
+// The pinhole projection of p_F, in pixel units (the image centre at W/2, H/2).
+Eigen::Vector2d Project(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, const Eigen::Vector3d& p_F) {
+  const Eigen::Vector3d p_C = X_FC.inverse() * p_F;
+  const double fx = camera.width_px / 2.0 / std::tan(camera.horizontal_fov / 2);
+  const double fy = camera.height_px / 2.0 / std::tan(camera.vertical_fov / 2);
+  return {camera.width_px / 2.0 + fx * p_C.x() / p_C.z(), camera.height_px / 2.0 + fy * p_C.y() / p_C.z()};
+}
+
+Eigen::Isometry3d Translation(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+bool OrangeIsh(const std::uint8_t* p) {
+  return p[0] > 100 && p[2] < 50 && p[1] > 0.25 * p[0] && p[1] < 0.65 * p[0];
+}
+
+class RendererTest : public ::testing::Test {
+ protected:
+  RendererTest()
+      : spec_(FieldSpec::Load(kFieldFile)),
+        field_description_(BuildFieldDescription(spec_)),
+        ball_description_(BuildBallDescription(spec_)) {
+    field_ = renderer_.AddBody(field_description_, "field");
+    ball_ = renderer_.AddBody(ball_description_, "ball");
+  }
+  void PlaceBall(double x, double y) {
+    renderer_.SetLinkPoses(ball_, {Translation(x, y, spec_.ball_radius)});
+  }
+  const Visual& FindVisual(const std::string& name_part) const {
+    for (const Visual& v : field_description_.links[0].visuals) {
+      if (v.name.find(name_part) != std::string::npos) return v;
+    }
+    throw std::runtime_error("no visual " + name_part);
+  }
+
+  FieldSpec spec_;
+  Description field_description_, ball_description_;
+  Renderer renderer_;
+  BodyId field_, ball_;
+};
+
+struct BallCase {
+  Eigen::Vector3d p_FEye, p_FLookAt;
+  Eigen::Vector2d ball_xy;
+  bool ers210;
+};
+
+TEST_F(RendererTest, BallCentreLandsWithinOnePixelOfThePinholeProjection) {
+  const BallCase cases[] = {
+      {{0, 0, 0.25}, {1, 0, 0}, {1.0, 0.0}, false},          // straight ahead
+      {{0, 0, 0.25}, {1, 0.1, 0.05}, {0.9, 0.35}, false},    // left of centre
+      {{-1, 0.5, 0.20}, {0, 0, 0}, {-0.2, -0.1}, false},     // off-axis, below centre
+      {{0.5, -1.0, 0.30}, {1.5, 0, 0.1}, {1.6, -0.5}, false},
+      {{0, 0, 0.25}, {1, -0.2, 0}, {1.2, -0.05}, true},      // ERS-210 camera
+      {{2.0, 1.0, 0.22}, {2.5, 0, 0}, {2.45, 0.3}, true},
+  };
+  for (const BallCase& c : cases) {
+    SCOPED_TRACE("eye " + std::to_string(c.p_FEye.x()) + " " + std::to_string(c.p_FEye.y()) + ", ball " +
+                 std::to_string(c.ball_xy.x()) + " " + std::to_string(c.ball_xy.y()));
+    const CameraSpec camera = c.ers210 ? Ers210Camera() : Ers7Camera();
+    const Eigen::Isometry3d X_FC = CameraAt(c.p_FEye, c.p_FLookAt);
+    PlaceBall(c.ball_xy.x(), c.ball_xy.y());
+    const Eigen::Vector2d expected =
+        Project(X_FC, camera, Eigen::Vector3d(c.ball_xy.x(), c.ball_xy.y(), spec_.ball_radius));
+    ASSERT_GT(expected.x(), 15);
+    ASSERT_LT(expected.x(), camera.width_px - 15);
+    ASSERT_GT(expected.y(), 15);
+    ASSERT_LT(expected.y(), camera.height_px - 15);
+
+    ClassImage classes;
+    renderer_.RenderClasses(X_FC, camera, &classes);
+    ASSERT_EQ(classes.width, camera.width_px);
+    ASSERT_EQ(classes.height, camera.height_px);
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int count = 0;
+    for (int y = 0; y < classes.height; ++y) {
+      for (int x = 0; x < classes.width; ++x) {
+        if (classes.At(x, y) == ColorClass::kOrange) {
+          sum += Eigen::Vector2d(x + 0.5, y + 0.5);
+          ++count;
+        }
+      }
+    }
+    ASSERT_GT(count, 20);
+    EXPECT_LT((sum / count - expected).norm(), 1.0) << "class centroid " << (sum / count).transpose()
+                                                    << " expected " << expected.transpose();
+
+    RgbImage rgb;
+    renderer_.RenderCamera(X_FC, camera, &rgb);
+    sum.setZero();
+    int orange = 0;
+    for (int y = 0; y < rgb.height; ++y) {
+      for (int x = 0; x < rgb.width; ++x) {
+        if (OrangeIsh(rgb.At(x, y))) {
+          sum += Eigen::Vector2d(x + 0.5, y + 0.5);
+          ++orange;
+        }
+      }
+    }
+    ASSERT_GT(orange, 20);
+    EXPECT_NEAR(orange, count, 0.1 * count);  // the same disc, lit
+    EXPECT_LT((sum / orange - expected).norm(), 1.0) << "orange centroid " << (sum / orange).transpose();
+  }
+}
+
+// A patch of one surface: its class over 3 x 3 pixels around the projection
+// of p_F, and its RGB a brightness multiple k of the material colour.
+struct Patch {
+  std::string what;
+  Eigen::Vector3d p_FEye, p_F;
+  ColorClass expected_class;
+  std::string visual;  // a visual with the expected material colour
+};
+
+TEST_F(RendererTest, CarpetLineGoalsAndBeaconBandsHaveTheirColours) {
+  const Patch patches[] = {
+      {"carpet", {0.5, 0.8, 0.25}, {1.2, 0.95, 0}, ColorClass::kGreen, "carpet"},
+      {"halfway line", {-0.3, 0.9, 0.6}, {0, 0.9, 0.001}, ColorClass::kWhite, "halfway_line"},
+      {"yellow goal back wall", {-1.8, 0, 0.2}, {-3.0, 0.1, 0.15}, ColorClass::kYellow, "yellow_goal_back"},
+      {"sky-blue goal back wall", {1.8, 0, 0.2}, {3.0, -0.1, 0.15}, ColorClass::kCyan, "cyan_goal_back"},
+      {"sky-blue end left beacon, top band", {0.5, 1.0, 0.3}, {1.35, 1.95, 0.35}, ColorClass::kCyan,
+       "beacon_cyan_over_pink_skyblue_end_top"},
+      {"sky-blue end left beacon, bottom band", {0.5, 1.0, 0.3}, {1.35, 1.95, 0.25}, ColorClass::kPink,
+       "beacon_cyan_over_pink_skyblue_end_bottom"},
+      {"yellow end right beacon, top band", {-0.4, -1.0, 0.3}, {-1.35, -1.95, 0.35}, ColorClass::kPink,
+       "beacon_pink_over_yellow_yellow_end_top"},
+      {"yellow end right beacon, bottom band", {-0.4, -1.0, 0.3}, {-1.35, -1.95, 0.25}, ColorClass::kYellow,
+       "beacon_pink_over_yellow_yellow_end_bottom"},
+      {"beacon base", {-0.4, -1.0, 0.3}, {-1.35, -1.95, 0.10}, ColorClass::kWhite,
+       "beacon_pink_over_yellow_yellow_end_base"},
+  };
+  PlaceBall(0, -1.2);  // out of every view
+  const CameraSpec camera = Ers7Camera();
+  for (const Patch& patch : patches) {
+    SCOPED_TRACE(patch.what);
+    const Eigen::Isometry3d X_FC = CameraAt(patch.p_FEye, patch.p_F);
+    const Eigen::Vector2d uv = Project(X_FC, camera, patch.p_F);
+    const int u = static_cast<int>(std::floor(uv.x())), v = static_cast<int>(std::floor(uv.y()));
+    ClassImage classes;
+    renderer_.RenderClasses(X_FC, camera, &classes);
+    RgbImage rgb;
+    renderer_.RenderCamera(X_FC, camera, &rgb);
+    const Eigen::Vector3d colour = FindVisual(patch.visual).rgba.head<3>();
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        EXPECT_EQ(classes.At(u + dx, v + dy), patch.expected_class) << "at " << u + dx << ", " << v + dy;
+        const std::uint8_t* p = rgb.At(u + dx, v + dy);
+        const Eigen::Vector3d seen(p[0] / 255.0, p[1] / 255.0, p[2] / 255.0);
+        const double k = seen.dot(colour) / colour.dot(colour);  // brightness factor
+        EXPECT_GT(k, 0.5) << seen.transpose();
+        EXPECT_LT(k, 1.05) << seen.transpose();
+        EXPECT_LT((seen - k * colour).cwiseAbs().maxCoeff(), 0.02) << seen.transpose() << " vs " << colour.transpose();
+      }
+    }
+  }
+}
+
+TEST_F(RendererTest, CarpetFacingUpIsLitByAmbientPlusDiffuseTimesCosine) {
+  const RendererOptions options;  // the renderer's defaults
+  const double k = options.ambient + options.diffuse * options.toward_light_F.normalized().z();
+  const Eigen::Isometry3d X_FC = CameraAt({0.5, 0.8, 0.25}, {1.2, 0.95, 0});
+  RgbImage rgb;
+  renderer_.RenderCamera(X_FC, Ers7Camera(), &rgb);
+  const Eigen::Vector3d colour = FindVisual("carpet").rgba.head<3>();
+  const std::uint8_t* p = rgb.At(104, 80);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], 255 * k * colour[c], 1.5) << "channel " << c;
+}
+
+TEST_F(RendererTest, BeyondTheCarpetIsDarkGreyBackgroundOfClassZero) {
+  // Looking along +y over the sideline: the top half of the image is beyond the carpet.
+  const Eigen::Isometry3d X_FC = CameraAt({0, 0, 0.3}, {0, 1, 0.3});
+  RgbImage rgb;
+  renderer_.RenderCamera(X_FC, Ers7Camera(), &rgb);
+  ClassImage classes;
+  renderer_.RenderClasses(X_FC, Ers7Camera(), &classes);
+  const std::uint8_t grey = static_cast<std::uint8_t>(std::lround(255 * RendererOptions{}.background_rgb.x()));
+  const std::uint8_t* p = rgb.At(20, 10);
+  EXPECT_EQ(p[0], grey);
+  EXPECT_EQ(p[1], grey);
+  EXPECT_EQ(p[2], grey);
+  EXPECT_EQ(classes.At(20, 10), ColorClass::kBackground);
+  EXPECT_EQ(classes.At(20, 150), ColorClass::kGreen);  // the carpet below the horizon
+}
+
+TEST_F(RendererTest, HiddenBodyIsNotDrawn) {
+  PlaceBall(1, 0);
+  const Eigen::Isometry3d X_FC = CameraAt({0, 0, 0.25}, {1, 0, 0});
+  const Eigen::Vector2i uv = Project(X_FC, Ers7Camera(), {1, 0, spec_.ball_radius}).cast<int>();
+  ClassImage classes;
+  renderer_.RenderClasses(X_FC, Ers7Camera(), &classes);
+  EXPECT_EQ(classes.At(uv.x(), uv.y()), ColorClass::kOrange);
+  renderer_.SetVisible(ball_, false);
+  renderer_.RenderClasses(X_FC, Ers7Camera(), &classes);
+  EXPECT_EQ(std::count(classes.pixels.begin(), classes.pixels.end(), static_cast<std::uint8_t>(ColorClass::kOrange)),
+            0);
+}
+
+TEST_F(RendererTest, RenderModesGiveDifferentNonEmptyImages) {
+  PlaceBall(0.5, 0.3);
+  const CameraSpec overview = OverviewCamera(320, 240, 60 * kDeg);
+  const Eigen::Isometry3d X_FC = LookAt({0, -4.5, 3.5}, {0, 0, 0});
+  const RenderMode modes[] = {RenderMode::kSolid, RenderMode::kWireframe, RenderMode::kBoundingBoxes,
+                              RenderMode::kPoints};
+  std::vector<RgbImage> images;
+  RgbImage background;
+  renderer_.RenderClearOnly(overview, &background);
+  for (RenderMode mode : modes) {
+    RgbImage image;
+    renderer_.RenderCamera(X_FC, overview, &image, mode);
+    ASSERT_EQ(image.width, 320);
+    ASSERT_EQ(image.height, 240);
+    long drawn = 0;
+    for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
+      drawn += !std::equal(&image.pixels[i], &image.pixels[i] + 3, &background.pixels[i]);
+    }
+    EXPECT_GT(drawn, 500) << "mode " << static_cast<int>(mode);
+    images.push_back(std::move(image));
+  }
+  for (std::size_t a = 0; a < images.size(); ++a) {
+    for (std::size_t b = a + 1; b < images.size(); ++b) {
+      EXPECT_NE(images[a].pixels, images[b].pixels) << "modes " << a << " and " << b;
+    }
+  }
+  EXPECT_EQ(RenderModeFromName("bounding_boxes"), RenderMode::kBoundingBoxes);
+  EXPECT_THROW(RenderModeFromName("shaded"), std::invalid_argument);
+}
+
+TEST_F(RendererTest, SameInputsGiveTheSameBytesAcrossFramesSizesAndRenderers) {
+  PlaceBall(1.1, 0.2);
+  const Eigen::Isometry3d X_FC = CameraAt({0.2, -0.3, 0.25}, {2.7, 0.3, 0.1});
+  RgbImage first, again, other;
+  ClassImage classes_first, classes_again;
+  renderer_.RenderCamera(X_FC, Ers7Camera(), &first);
+  renderer_.RenderClasses(X_FC, Ers7Camera(), &classes_first);
+  RgbImage big;  // grows the framebuffer in between
+  renderer_.RenderCamera(LookAt({0, -4, 3}, {0, 0, 0}), OverviewCamera(640, 480, 60 * kDeg), &big);
+  renderer_.RenderCamera(X_FC, Ers7Camera(), &again);
+  renderer_.RenderClasses(X_FC, Ers7Camera(), &classes_again);
+  EXPECT_EQ(first.pixels, again.pixels);
+  EXPECT_EQ(classes_first.pixels, classes_again.pixels);
+
+  Renderer second;
+  second.AddBody(field_description_, "field");
+  const BodyId ball = second.AddBody(ball_description_, "ball");
+  second.SetLinkPoses(ball, {Translation(1.1, 0.2, spec_.ball_radius)});
+  second.RenderCamera(X_FC, Ers7Camera(), &other);
+  EXPECT_EQ(first.pixels, other.pixels);
+}
+
+TEST(LookAt, GivesTheOpticalFrameRightIsXDownIsYForwardIsZ) {
+  const Eigen::Isometry3d X_FC = LookAt({0, 0, 1}, {2, 0, 1});
+  EXPECT_TRUE(X_FC.linear().col(2).isApprox(Eigen::Vector3d(1, 0, 0)));   // forward
+  EXPECT_TRUE(X_FC.linear().col(0).isApprox(Eigen::Vector3d(0, -1, 0)));  // right of +x is -y
+  EXPECT_TRUE(X_FC.linear().col(1).isApprox(Eigen::Vector3d(0, 0, -1)));  // down
+  EXPECT_TRUE(X_FC.translation().isApprox(Eigen::Vector3d(0, 0, 1)));
+  const Eigen::Isometry3d X_FDown = LookAt({0, 0, 3}, {0, 0, 0});  // straight down: still a rotation
+  EXPECT_NEAR(X_FDown.linear().determinant(), 1.0, 1e-12);
+}
+
+TEST(OverviewCamera, KeepsPixelsSquare) {
+  const CameraSpec c = OverviewCamera(640, 480, 60 * kDeg);
+  EXPECT_NEAR(std::tan(c.horizontal_fov / 2) / 640, std::tan(c.vertical_fov / 2) / 480, 1e-12);
+}
+
+// A 10 cm cube as an OBJ file in a temporary folder, material robot_body.
+class MeshTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("uchile_render_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+    std::ofstream obj(dir_ / "cube.obj");
+    obj << "# unit cube, centred\n"
+           "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+           "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  Description CubeRobot(const std::string& mesh_file) const {
+    Description d;
+    d.name = "cube_robot";
+    d.root_link = "body";
+    Link body;
+    body.name = "body";
+    Visual v;
+    v.name = "jacket";
+    v.geometry.type = Geometry::Type::kMesh;
+    v.geometry.mesh_file = mesh_file;
+    v.geometry.mesh_scale = Eigen::Vector3d::Constant(0.1);
+    v.material = "robot_body";
+    v.rgba = Eigen::Vector4d(0.95, 0.95, 0.95, 1);
+    body.visuals.push_back(v);
+    d.links.push_back(body);
+    Link head;  // a second link, a sphere
+    head.name = "head";
+    Visual h;
+    h.name = "head";
+    h.geometry.type = Geometry::Type::kSphere;
+    h.geometry.radius = 0.03;
+    h.material = "white";
+    h.rgba = Eigen::Vector4d(0.9, 0.9, 0.9, 1);
+    h.color_class = ColorClass::kWhite;
+    head.visuals.push_back(h);
+    d.links.push_back(head);
+    return d;
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(MeshTest, TintedMeshShowsTheTeamColourAndClass) {
+  Renderer renderer;
+  const Description robot = CubeRobot((dir_ / "cube.obj").string());
+  const BodyId blue = renderer.AddBody(robot, "blue1", Eigen::Vector4d(0.15, 0.25, 1.0, 1));
+  const BodyId red = renderer.AddBody(robot, "red1", Eigen::Vector4d(1.0, 0.15, 0.15, 1));
+  EXPECT_EQ(renderer.UploadedTriangles(), 12 + (2 * 32 * 16 - 2 * 32));  // cube + sphere, shared by both bodies
+  renderer.SetLinkPoses(blue, {Translation(0.6, 0.1, 0.05), Translation(0.6, 0.1, 0.2)});
+  renderer.SetLinkPoses(red, {Translation(0.6, -0.1, 0.05), Translation(0.6, -0.1, 0.2)});
+  const Eigen::Isometry3d X_FC = CameraAt({0, 0, 0.1}, {0.6, 0, 0.05});
+  const CameraSpec camera = Ers7Camera();
+  ClassImage classes;
+  renderer.RenderClasses(X_FC, camera, &classes);
+  RgbImage rgb;
+  renderer.RenderCamera(X_FC, camera, &rgb);
+  // The cube centres; the blue robot is at +y, to the left of the image centre.
+  const Eigen::Vector2d blue_uv = Project(X_FC, camera, {0.55, 0.1, 0.05});
+  const Eigen::Vector2d red_uv = Project(X_FC, camera, {0.55, -0.1, 0.05});
+  const Eigen::Vector2d head_uv = Project(X_FC, camera, {0.6, 0.1, 0.2});
+  ASSERT_LT(blue_uv.x(), red_uv.x());
+  const auto at = [](const Eigen::Vector2d& uv) { return uv.cast<int>().eval(); };
+  EXPECT_EQ(classes.At(at(blue_uv).x(), at(blue_uv).y()), ColorClass::kBlue);
+  EXPECT_EQ(classes.At(at(red_uv).x(), at(red_uv).y()), ColorClass::kRed);
+  EXPECT_EQ(classes.At(at(head_uv).x(), at(head_uv).y()), ColorClass::kWhite);  // untinted material
+  const std::uint8_t* b = rgb.At(at(blue_uv).x(), at(blue_uv).y());
+  const std::uint8_t* r = rgb.At(at(red_uv).x(), at(red_uv).y());
+  EXPECT_GT(b[2], 2 * b[0]);
+  EXPECT_GT(r[0], 2 * r[2]);
+}
+
+TEST_F(MeshTest, MissingMeshFileThrowsNamingTheFile) {
+  Renderer renderer;
+  const std::string missing = (dir_ / "missing.obj").string();
+  try {
+    renderer.AddBody(CubeRobot(missing), "robot");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(MeshTest, MisuseIsReportedNotIgnored) {
+  Renderer renderer;
+  const BodyId robot = renderer.AddBody(CubeRobot((dir_ / "cube.obj").string()), "robot");
+  EXPECT_THROW(renderer.AddBody(CubeRobot((dir_ / "cube.obj").string()), "robot"), std::invalid_argument);
+  EXPECT_THROW(renderer.SetLinkPoses(robot, {Eigen::Isometry3d::Identity()}), std::invalid_argument);
+  EXPECT_THROW(renderer.SetLinkPoses(BodyId{7}, {}), std::invalid_argument);
+  EXPECT_EQ(renderer.FindBody("robot"), robot);
+  EXPECT_FALSE(renderer.FindBody("nobody").has_value());
+  RgbImage image;
+  EXPECT_THROW(renderer.RenderCamera(Eigen::Isometry3d::Identity(), CameraSpec{}, &image), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace uchile::sim
