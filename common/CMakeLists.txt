@@ -1,9 +1,15 @@
-# common: joints, the robot model interface description, layered YAML config.
+# common: joints, the robot model interface description, layered YAML config,
+# URDF parsing (urdfdom: RobotModel reads the joint limits from the robot's URDF).
+if(NOT TARGET PkgConfig::URDFDOM)
+  pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+endif()
+
 add_library(uchile_common
   config.cc
   joints.cc
-  robot_model.cc)
+  robot_model.cc
+  urdf_file.cc)
 target_include_directories(uchile_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(uchile_common PUBLIC yaml-cpp PRIVATE uchile_warnings)
+target_link_libraries(uchile_common PUBLIC yaml-cpp PRIVATE PkgConfig::URDFDOM uchile_warnings)
 
 add_subdirectory(test)

@@ -6,11 +6,12 @@
 #include <numbers>
 
 #include "common/config.h"
+#include "common/urdf_file.h"
 
 namespace uchile {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kDegToRad = std::numbers::pi / 180.0;  // camera fields of view
 
 std::filesystem::path ModelFile(const std::filesystem::path& root, std::string_view model) {
   if (model.find('/') != std::string_view::npos || model.ends_with(".yaml")) return model;
@@ -35,6 +36,29 @@ std::vector<std::string> ReadNames(ParamReader& reader, std::string_view key) {
   return names;
 }
 
+// Every joint of common/joints.h must be a revolute joint of the URDF, with limits; the URDF may
+// have other joints too (the camera's fixed joint, ears).
+void ReadJointLimits(const std::filesystem::path& urdf_file, JointArray<JointLimits>* limits) {
+  const urdf::ModelInterfaceSharedPtr parsed = ParseUrdfFile(urdf_file);
+  for (std::size_t i = 0; i < kNumJoints; ++i) {
+    const Joint joint = JointAt(i);
+    const std::string name(JointName(joint));
+    const std::string where = urdf_file.string() + ": joint '" + name + "'";
+    const urdf::JointConstSharedPtr entry = parsed->getJoint(name);
+    if (!entry) throw ConfigError(where + ": missing (every joint of common/joints.h must be in the URDF)");
+    if (entry->type != urdf::Joint::REVOLUTE || !entry->limits) {
+      throw ConfigError(where + ": must be a revolute joint with a <limit>");
+    }
+    const urdf::JointLimits& limit = *entry->limits;
+    if (!(limit.lower < limit.upper)) {
+      throw ConfigError(where + ": limit: lower (" + std::to_string(limit.lower) +
+                        ") must be below upper (" + std::to_string(limit.upper) + ") [rad]");
+    }
+    if (!(limit.velocity > 0)) throw ConfigError(where + ": limit: velocity must be positive [rad/s]");
+    (*limits)[joint] = {limit.lower, limit.upper, limit.velocity};
+  }
+}
+
 }  // namespace
 
 RobotModel RobotModel::Load(const std::filesystem::path& models_root, std::string_view model) {
@@ -51,24 +75,11 @@ RobotModel RobotModel::LoadFile(const std::filesystem::path& file) {
   model.source = file.string();
   reader.Require("name", &model.name);
 
-  // Every joint of common/joints.h must be described, and nothing else.
-  ParamReader& joints = reader.Child("joints");
-  for (const auto& key : joints.Keys()) {
-    if (!JointFromName(key)) throw ConfigError(joints.Where(key) + ": not a joint of common/joints.h");
-  }
-  for (std::size_t i = 0; i < kNumJoints; ++i) {
-    const Joint joint = JointAt(i);
-    const std::string_view name = JointName(joint);
-    if (!joints.Has(name)) throw ConfigError(joints.Where(name) + ": joint is missing");
-    ParamReader& entry = joints.Child(name);
-    double min_deg = 0, max_deg = 0, speed = 0;
-    entry.Require("min_deg", &min_deg);
-    entry.Require("max_deg", &max_deg);
-    entry.Require("max_speed", &speed);
-    if (!(min_deg < max_deg)) throw ConfigError(entry.Where("max_deg") + ": must exceed min_deg");
-    if (!(speed > 0)) throw ConfigError(entry.Where("max_speed") + ": must be positive [rad/s]");
-    model.joints[joint] = {min_deg * kDegToRad, max_deg * kDegToRad, speed};
-  }
+  // The joint limits and speeds live in the robot description (URDF), named here relative to
+  // this file; it is read once the rest of this file has been checked.
+  std::string description;
+  reader.Require("description", &description);
+  if (description.empty()) throw ConfigError(reader.Where("description") + ": must name a URDF file");
 
   ParamReader& camera = reader.Child("camera");
   double fov_h_deg = 0, fov_v_deg = 0, exposure_ms = 0;
@@ -104,6 +115,13 @@ RobotModel RobotModel::LoadFile(const std::filesystem::path& file) {
     if (names->size() > 100) throw ConfigError(reader.Where(key) + ": at most 100 names");
   }
   reader.Finish();
+
+  const std::filesystem::path urdf_file = file.parent_path() / description;
+  if (!std::filesystem::is_regular_file(urdf_file)) {
+    throw ConfigError(reader.Where("description") + ": no file " + urdf_file.string());
+  }
+  model.description = urdf_file.string();
+  ReadJointLimits(urdf_file, &model.joints);
   return model;
 }
 

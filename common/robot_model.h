@@ -4,6 +4,11 @@
 // camera, the switches, range sensors and LEDs. The hardware abstraction layer
 // and both processes size and check everything from it, so ERS-7 and ERS-210
 // run through the same code. State (what the joints do now) lives elsewhere.
+//
+// The joint limits and speeds are not in interface.yaml: its `description` key
+// names the robot's URDF (models/<model>/<model>.urdf, relative to the
+// interface file), the one source of every kinematic number, and the limits
+// are each joint's <limit lower upper velocity> there (docs/models.md).
 
 #include <filesystem>
 #include <string>
@@ -32,6 +37,7 @@ struct CameraSpec {
 struct RobotModel {
   std::string name;    ///< "ERS-7", "ERS-210"
   std::string source;  ///< the file it was loaded from
+  std::string description;  ///< the URDF the joint limits were read from
   JointArray<JointLimits> joints;
   CameraSpec camera;
   std::vector<std::string> switches;  ///< touch and paw switches, wire order
@@ -39,8 +45,9 @@ struct RobotModel {
   std::vector<std::string> leds;      ///< LEDs, wire order
 
   /// Loads `models/<folder>/interface.yaml`, where `model` is a model name
-  /// ("ERS-7" -> folder ers7) or a path to an interface file. Throws
-  /// ConfigError naming the file and field for anything missing or wrong.
+  /// ("ERS-7" -> folder ers7) or a path to an interface file, and the joint
+  /// limits from the URDF it names. Throws ConfigError naming the file and
+  /// field (or URDF element) for anything missing or wrong.
   static RobotModel Load(const std::filesystem::path& models_root, std::string_view model);
   static RobotModel LoadFile(const std::filesystem::path& file);
 };
