@@ -1,4 +1,5 @@
-# tools: the lockstep driver (clock + synthetic robots) and the netns runner.
+# tools: the lockstep driver (clock + synthetic robots), the netns runner, and the model
+# tools (mesh_generator, urdf_inertials: Python, standard library only).
 add_library(uchile_lockstep_driver
   lockstep_driver/lockstep_driver.cc
   lockstep_driver/synthetic_robot.cc)
@@ -13,3 +14,10 @@ set_target_properties(lockstep-driver PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 add_executable(log-compare log_compare/main.cc)
 target_link_libraries(log-compare PRIVATE PkgConfig::LCM uchile_warnings)
 set_target_properties(log-compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The committed robot meshes are exactly what tools/mesh_generator makes from the URDFs.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME mesh_generator.committed_meshes_match_the_generator
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_generator/generate_meshes.py --check)
+set_tests_properties(mesh_generator.committed_meshes_match_the_generator PROPERTIES
+  LABELS "tools;unit" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

@@ -7,6 +7,7 @@
 // Frames follow docs/frames.md. Poses are X_parent_child (the child frame
 // expressed in the parent), lengths in metres, masses in kg, angles in rad.
 
+#include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
@@ -77,7 +78,10 @@ struct JointDescription {
   std::optional<Joint> robot_joint;                         ///< when the name is one of common/joints.h
 };
 
-/// A multibody as a tree of links joined by joints, rooted at `root_link`.
+/// A multibody as a tree of links joined by joints, rooted at `root_link`. LoadUrdf lists the links
+/// depth first from the root and each joint before the links below it, so a parent always comes
+/// before its children. A massless root makes the model static (the field, goals): physics
+/// fixes it to the world.
 struct Description {
   std::string name;     ///< the URDF robot name
   std::string source;   ///< file it was loaded from
@@ -89,7 +93,22 @@ struct Description {
   const JointDescription* FindJoint(const std::string& name) const;
   /// The joint driving a robot joint, or nullptr.
   const JointDescription* FindJoint(Joint joint) const;
+  /// The joint whose child is `link`, or nullptr (the root, an unknown name).
+  const JointDescription* ParentJoint(const std::string& link) const;
   double TotalMass() const;
 };
+
+/// Forward kinematics: the pose X_RL of `link` in the root link R (for a robot, the body frame B)
+/// with the robot joints at `q` [rad]; revolute joints that are not robot joints stay at 0. Each
+/// joint moves its child to X_PJ * rotation(axis, q). Throws std::invalid_argument for a link the
+/// description does not have.
+Eigen::Isometry3d LinkPose(const Description& description, const std::string& link,
+                           const JointArray<double>& q);
+
+/// `mass` [kg] spread uniformly over `collisions` (boxes, spheres, cylinders, mass split by
+/// volume, overlaps counted twice), as UCHILSIM models every rigid body (report section 6.2):
+/// the centre of mass and the inertia about it in link axes. The model files' inertials are this
+/// (tools/urdf_inertials writes them). Throws std::invalid_argument for a mesh or no collision.
+Inertial UniformInertial(const std::vector<Collision>& collisions, double mass);
 
 }  // namespace uchile::sim
