@@ -1,0 +1,6 @@
+# The simulator loop (uchilsim/app/simulator.h).
+camera_period_ticks: 4        # motion frames (8 ms) between camera frames: 32 ms, 31.25 fps
+game_state_period_ticks: 50   # game_state at least every 0.4 s, and on every change
+overview_width_px: 640        # overview camera (--video)
+overview_height_px: 480
+overview_period_ticks: 5      # one video frame every 40 ms (25 fps)

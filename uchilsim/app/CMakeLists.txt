@@ -1,0 +1,12 @@
+# The simulator loop and the match runner (uchile-match).
+add_library(uchile_sim_app simulator.cc match_options.cc)
+target_include_directories(uchile_sim_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(uchile_sim_app PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
+target_link_libraries(uchile_sim_app
+  PUBLIC uchile_platform uchile_sim_model uchile_sim_field uchile_sim_physics uchile_sim_render uchile_sim_game
+         uchile_motion
+  PRIVATE uchile_warnings)
+
+add_executable(uchile-match match_main.cc)
+target_link_libraries(uchile-match PRIVATE uchile_sim_app uchile_warnings)
+set_target_properties(uchile-match PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,414 @@
+#include "uchilsim/app/simulator.h"
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+
+#include "common/robot_model.h"
+#include "motion/safe_posture.h"
+#include "platform/bus.h"
+#include "platform/channels.h"
+#include "platform/lockstep.h"
+#include "platform/message_checks.h"
+#include "platform/process_group.h"
+#include "platform/run_recorder.h"
+#include "uchile_msgs/camera_frame_t.hpp"
+#include "uchile_msgs/game_state_t.hpp"
+#include "uchile_msgs/ground_truth_t.hpp"
+#include "uchile_msgs/joint_command_t.hpp"
+#include "uchile_msgs/joint_state_t.hpp"
+#include "uchilsim/game/game_controller.h"
+#include "uchilsim/game/game_state_message.h"
+#include "uchilsim/game/scene.h"
+#include "uchilsim/model/field.h"
+#include "uchilsim/model/load_urdf.h"
+#include "uchilsim/physics/physics_world.h"
+#include "uchilsim/render/camera_model.h"
+#include "uchilsim/render/image_io.h"
+#include "uchilsim/render/renderer.h"
+#include "uchilsim/render/yuv.h"
+
+namespace uchile::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using platform::Bus;
+using platform::Inbox;
+using platform::LockstepClock;
+using platform::ProcessName;
+
+constexpr int32_t kPeriodUs = 8000;  // one motion frame
+constexpr double kPeriod = kPeriodUs * 1e-6;
+
+/// "ERS-7" -> models/ers7/ers7.urdf
+fs::path UrdfOf(const std::string& root, const std::string& model) {
+  std::string folder;
+  for (char c : model) {
+    if (std::isalnum(static_cast<unsigned char>(c))) folder += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return fs::path(root) / "models" / folder / (folder + ".urdf");
+}
+
+std::size_t LinkIndex(const Description& d, const std::string& name) {
+  for (std::size_t i = 0; i < d.links.size(); ++i) {
+    if (d.links[i].name == name) return i;
+  }
+  throw ConfigError(d.source + ": no link '" + name + "'");
+}
+
+struct SimRobot {
+  std::string name;
+  PlayerId id;
+  platform::RobotChannels channels;
+  int physics = -1;
+  BodyId body;
+  Inbox<uchile_msgs::joint_command_t>* commands = nullptr;
+  int64_t frames = 0;
+  bool on_field = true;
+};
+
+std::string JsonString(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+void ReadParams(ParamReader& reader, SimulatorParams* params) {
+  reader.Read("camera_period_ticks", &params->camera_period_ticks);
+  reader.Read("game_state_period_ticks", &params->game_state_period_ticks);
+  reader.Read("overview_width_px", &params->overview_width_px);
+  reader.Read("overview_height_px", &params->overview_height_px);
+  reader.Read("overview_period_ticks", &params->overview_period_ticks);
+  for (const char* key : {"camera_period_ticks", "game_state_period_ticks", "overview_width_px",
+                          "overview_height_px", "overview_period_ticks"}) {
+    int value = 0;
+    reader.Read(key, &value);
+    if (reader.Has(key) && value <= 0) throw ConfigError(reader.Where(key) + ": must be positive");
+  }
+}
+
+std::string MatchResult::ToJson(const MatchOptions& options) const {
+  std::ostringstream out;
+  const char* winner = score_blue > score_red ? "blue" : score_red > score_blue ? "red" : "draw";
+  out << "{\n  \"seed\": " << options.seed << ",\n  \"model\": " << JsonString(options.model)
+      << ",\n  \"robots_per_team\": " << options.robots_per_team << ",\n  \"half_length_s\": " << options.half_length_s
+      << ",\n  \"halves\": " << options.halves << ",\n  \"ticks\": " << ticks
+      << ",\n  \"simulated_seconds\": " << simulated_seconds << ",\n  \"score\": {\"blue\": " << score_blue
+      << ", \"red\": " << score_red << "},\n  \"winner\": \"" << winner << "\",\n  \"events\": [";
+  for (std::size_t i = 0; i < events.size(); ++i) out << (i ? ",\n    " : "\n    ") << JsonString(events[i]);
+  out << (events.empty() ? "]" : "\n  ]") << "\n}\n";
+  return out.str();
+}
+
+struct Simulator::Impl {
+  MatchOptions options;
+  SimulatorParams params;
+  ConfigPath config;
+  std::vector<ParamOrigin> origins;
+  FieldSpec field;
+  Description field_description, ball_description, robot_description;
+  RobotModel robot_model;
+  JointArray<double> stand{};
+  std::unique_ptr<PhysicsWorld> physics;
+  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<GameController> game;
+  std::unique_ptr<CameraModel> camera_model;
+  std::mt19937_64 rng;
+  std::unique_ptr<Bus> bus;
+  std::unique_ptr<LockstepClock> clock;
+  std::unique_ptr<platform::RunRecorder> recorder;
+  platform::ProcessGroup processes;
+  std::vector<SimRobot> robots;
+  std::vector<ProcessName> process_names;
+  std::size_t camera_link = 0;
+  std::unique_ptr<VideoWriter> video;
+
+  explicit Impl(const MatchOptions& o)
+      : options(o), config(fs::path(o.root) / "config", "", ""), rng(o.seed) {
+    params = LoadParams<SimulatorParams>(config, "simulator", &origins);
+    field = FieldSpec::Load(fs::path(o.root) / "models/field/field_2005.yaml");
+    field_description = BuildFieldDescription(field);
+    ball_description = BuildBallDescription(field);
+    robot_description = LoadUrdf(UrdfOf(o.root, o.model));
+    CheckRobotJoints(robot_description);
+    robot_model = RobotModel::Load(fs::path(o.root) / "models", o.model);
+    camera_link = LinkIndex(robot_description, "camera");
+    stand = LoadParams<motion::SafePosture::Params>(config, "safe_posture", &origins).posture;
+
+    auto game_params = LoadParams<GameController::Params>(config, "game_controller", &origins);
+    game_params.half_duration = o.half_length_s;
+    game_params.number_of_halves = o.halves;
+    const Scene scene = o.scene.empty()
+                            ? KickoffScene(game_params, game_params.first_kickoff_team,
+                                           game_params.blue_defends_first_half, o.robots_per_team, o.model)
+                            : LoadScene(o.scene, field);
+    game = std::make_unique<GameController>(field, game_params);
+
+    physics = std::make_unique<PhysicsWorld>(LoadParams<PhysicsParams>(config, "physics", &origins));
+    physics->AddStatic(field_description);
+    RendererOptions render_options;
+    render_options.width_px = robot_model.camera.width_px;
+    render_options.height_px = robot_model.camera.height_px;
+    renderer = std::make_unique<Renderer>(render_options);
+    renderer->AddBody(field_description, "field");
+    const Eigen::Vector2d ball_start = scene.ball ? scene.ball->p_F : Eigen::Vector2d::Zero();
+    physics->AddBall(ball_description, Eigen::Vector3d(ball_start.x(), ball_start.y(), field.ball_radius));
+    if (scene.ball) {
+      physics->SetBallState(Eigen::Vector3d(ball_start.x(), ball_start.y(), field.ball_radius),
+                            Eigen::Vector3d(scene.ball->v_F.x(), scene.ball->v_F.y(), 0));
+    }
+    renderer->AddBody(ball_description, "ball");
+    camera_model = std::make_unique<CameraModel>(LoadParams<CameraModelParams>(config, "camera_model", &origins));
+
+    bus = std::make_unique<Bus>(o.lcm_url);
+    LockstepClock::Options clock_options;
+    clock_options.period_us = kPeriodUs;
+    clock_options.lockstep = !o.real_time;
+    clock_options.ack_timeout_ms = o.ack_timeout_ms;
+    clock = std::make_unique<LockstepClock>(*bus, clock_options);
+    fs::create_directories(o.output_dir);
+    recorder = std::make_unique<platform::RunRecorder>(*bus, (fs::path(o.output_dir) / "match.lcm").string());
+
+    for (const SceneRobot& entry : scene.robots) {
+      const auto id = ParseRobotName(entry.name);
+      if (!id) throw ConfigError(o.scene + ": robot '" + entry.name + "' is not a robot name");
+      if (entry.model != o.model) {
+        throw ConfigError(o.scene + ": robot '" + entry.name + "' is an " + entry.model + "; this match plays " + o.model);
+      }
+      SimRobot robot{entry.name, *id, platform::RobotChannels(entry.name), -1, {}, nullptr, 0, true};
+      robot.physics = physics->AddRobot(robot_description, entry.name, Eigen::Isometry3d::Identity(), stand);
+      physics->SetRobotPoseOnCarpet(robot.physics, entry.X_FR.p.x(), entry.X_FR.p.y(), entry.X_FR.theta, stand);
+      const Eigen::Vector4d tint = id->team == Team::kBlue ? Eigen::Vector4d(0.2, 0.3, 1.0, 1) : Eigen::Vector4d(1.0, 0.2, 0.2, 1);
+      robot.body = renderer->AddBody(robot_description, entry.name, tint);
+      robot.commands = &bus->Subscribe<uchile_msgs::joint_command_t>(
+          robot.channels.joint_command, 8,
+          [this](const auto& command) { return platform::CheckJointCommand(robot_model, command); });
+      robots.push_back(std::move(robot));
+    }
+    if (o.video) {
+      video = std::make_unique<VideoWriter>(fs::path(o.output_dir) / "overview.mp4", params.overview_width_px,
+                                            params.overview_height_px, 1.0 / (params.overview_period_ticks * kPeriod));
+    }
+    if (o.camera_dump_every > 0) fs::create_directories(fs::path(o.output_dir) / "frames");
+    for (const SimRobot& robot : robots) {
+      for (const char* process : {"perceptual", "engine"}) {
+        process_names.push_back({robot.name, process});
+        processes.Spawn(robot.name + "/" + process,
+                        {o.bin_dir + "/" + process, "--robot", robot.name, "--model", o.model, "--lcm-url", o.lcm_url,
+                         "--config", (fs::path(o.root) / "config").string(), "--models",
+                         (fs::path(o.root) / "models").string()});
+      }
+    }
+  }
+
+  void ApplyCommands(int64_t utime) {
+    JointArray<double> q{}, p{}, i{}, d{};
+    for (SimRobot& robot : robots) {
+      const auto* command = robot.commands->Find(utime);
+      if (!command) continue;
+      for (std::size_t j = 0; j < kNumJoints; ++j) {
+        q.values[j] = command->position[j];
+        p.values[j] = command->p_gain[j];
+        i.values[j] = command->i_gain[j];
+        d.values[j] = command->d_gain[j];
+      }
+      physics->SetJointTargets(robot.physics, q, p, i, d);
+    }
+  }
+
+  void Judge(int64_t utime, GameController::Output* out, MatchResult* result) {
+    GameController::Inputs in;
+    in.utime = utime;
+    in.p_F_ball = physics->ReadBall().p_WBall;
+    for (const SimRobot& robot : robots) {
+      const Eigen::Isometry3d X_WB = physics->RobotPose(robot.physics);
+      const Eigen::Vector3d x_axis = X_WB.linear().col(0);
+      auto& entry = in.robots[static_cast<std::size_t>(RobotIndex(robot.id))];
+      entry.present = true;
+      entry.on_field = robot.on_field;
+      entry.X_FB.p = X_WB.translation().head<2>();
+      entry.X_FB.theta = std::atan2(x_axis.y(), x_axis.x());
+    }
+    game->Update(in, out);
+    for (const Placement& placement : out->placements) {
+      if (placement.kind == Placement::Kind::kPlaceBall) {
+        physics->SetBallState(Eigen::Vector3d(placement.X_F.p.x(), placement.X_F.p.y(), field.ball_radius),
+                              Eigen::Vector3d::Zero());
+        continue;
+      }
+      for (SimRobot& robot : robots) {
+        if (RobotIndex(robot.id) != placement.robot) continue;
+        physics->SetRobotPoseOnCarpet(robot.physics, placement.X_F.p.x(), placement.X_F.p.y(), placement.X_F.theta, stand);
+        if (placement.kind == Placement::Kind::kRemoveRobot) robot.on_field = false;
+        if (placement.kind == Placement::Kind::kReturnRobot) robot.on_field = true;
+      }
+    }
+    for (const GameEvent& event : out->events) result->events.push_back(ToString(event));
+    result->score_blue = out->state.score[static_cast<std::size_t>(TeamIndex(Team::kBlue))];
+    result->score_red = out->state.score[static_cast<std::size_t>(TeamIndex(Team::kRed))];
+  }
+
+  void PublishSensors(int64_t tick, int64_t utime, std::size_t index, SimRobot& robot,
+                      uchile_msgs::joint_state_t* state, uchile_msgs::camera_frame_t* frame, RgbImage* rgb) {
+    RobotSensors sensors;
+    physics->ReadRobot(robot.physics, &sensors);
+    state->utime = utime;
+    state->num_joints = static_cast<int8_t>(kNumJoints);
+    state->position.resize(kNumJoints);
+    state->velocity.resize(kNumJoints);
+    state->effort.resize(kNumJoints);
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      state->position[j] = static_cast<float>(sensors.position.values[j]);
+      state->velocity[j] = static_cast<float>(sensors.velocity.values[j]);
+      state->effort[j] = static_cast<float>(sensors.torque.values[j]);
+    }
+    for (int a = 0; a < 3; ++a) state->acceleration[a] = static_cast<float>(sensors.acceleration_B[a]);
+    state->num_switches = static_cast<int8_t>(robot_model.switches.size());
+    state->switch_pressed.assign(robot_model.switches.size(), false);
+    for (std::size_t leg = 0; leg < kNumLegs && leg < robot_model.switches.size(); ++leg) {
+      state->switch_pressed[leg] = sensors.paw_contact[leg];  // the paws come first in every model
+    }
+    state->num_ranges = static_cast<int8_t>(robot_model.ranges.size());
+    state->range.assign(robot_model.ranges.size(), std::numeric_limits<float>::quiet_NaN());  // not simulated yet
+    bus->Publish(robot.channels.joint_state, *state);
+    clock->List(robot.name, robot.channels.joint_state);
+    clock->Serve({robot.name, "engine"});
+
+    // Cameras are staggered over the camera period so each tick renders about the same.
+    if ((tick + static_cast<int64_t>(index)) % params.camera_period_ticks != 0) return;
+    const auto& X_WL = physics->LinkPoses(robot.physics);
+    renderer->SetVisible(robot.body, false);  // a robot does not see its own head from inside
+    renderer->RenderCamera(X_WL[camera_link], robot_model.camera, rgb);
+    renderer->SetVisible(robot.body, true);
+    if (options.camera_dump_every > 0 && robot.frames % options.camera_dump_every == 0) {
+      WritePng(*rgb, fs::path(options.output_dir) / "frames" / (robot.name + "_" + std::to_string(robot.frames) + ".png"));
+    }
+    camera_model->Apply(rgb, rng);
+    RgbToYuvPlanar(*rgb, frame);
+    frame->utime = utime;
+    frame->frame_index = robot.frames++;
+    frame->exposure_time = static_cast<float>(robot_model.camera.default_exposure_time);
+    frame->head_tilt = static_cast<float>(sensors.position[Joint::kHeadTilt]);
+    frame->head_pan = static_cast<float>(sensors.position[Joint::kHeadPan]);
+    frame->head_nod = static_cast<float>(sensors.position[Joint::kHeadNod]);
+    const Eigen::Matrix3d R = sensors.X_WB.linear();
+    frame->body_roll = static_cast<float>(std::atan2(R(2, 1), R(2, 2)));
+    frame->body_pitch = static_cast<float>(std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))));
+    bus->Publish(robot.channels.camera, *frame);
+    clock->List(robot.name, robot.channels.camera);
+    clock->Serve({robot.name, "perceptual"});
+  }
+
+  void PublishGroundTruth(int64_t utime, uchile_msgs::ground_truth_t* truth) {
+    truth->utime = utime;
+    truth->bodies.resize(robots.size() + 1);
+    auto fill = [](uchile_msgs::body_pose_t* body, const std::string& name, const Eigen::Isometry3d& X,
+                   const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+      body->name = name;
+      const Eigen::Quaterniond q(X.linear());
+      for (int i = 0; i < 3; ++i) {
+        body->position[i] = X.translation()[i];
+        body->linear_velocity[i] = v[i];
+        body->angular_velocity[i] = w[i];
+      }
+      body->orientation[0] = q.w();
+      body->orientation[1] = q.x();
+      body->orientation[2] = q.y();
+      body->orientation[3] = q.z();
+    };
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotSensors sensors;
+      physics->ReadRobot(robots[i].physics, &sensors);
+      fill(&truth->bodies[i], robots[i].name, sensors.X_WB, sensors.v_WB_W, sensors.w_WB_W);
+    }
+    const BallState ball = physics->ReadBall();
+    Eigen::Isometry3d X_ball = Eigen::Isometry3d::Identity();
+    X_ball.translation() = ball.p_WBall;
+    fill(&truth->bodies.back(), "ball", X_ball, ball.v_WBall_W, ball.w_WBall_W);
+    truth->num_bodies = static_cast<int16_t>(truth->bodies.size());
+    bus->Publish(std::string(platform::kGroundTruthChannel), *truth);
+  }
+
+  void RecordVideoFrame(RgbImage* overview) {
+    static const Eigen::Isometry3d X_FC = LookAt({0, -4.6, 3.4}, {0, 0, 0});
+    const CameraSpec spec = OverviewCamera(params.overview_width_px, params.overview_height_px, 1.2);
+    for (const SimRobot& robot : robots) renderer->SetLinkPoses(robot.body, physics->LinkPoses(robot.physics));
+    renderer->RenderCamera(X_FC, spec, overview);
+    video->Write(*overview);
+  }
+};
+
+Simulator::Simulator(const MatchOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Simulator::~Simulator() = default;
+
+MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progress) {
+  Impl& s = *impl_;
+  s.clock->SetWatchdog([&s, last = std::chrono::steady_clock::now()]() mutable {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::milliseconds(20)) return;
+    last = now;
+    s.processes.Check();
+  });
+  s.clock->AwaitHello(s.process_names);
+
+  MatchResult result;
+  GameController::Output judged;
+  uchile_msgs::joint_state_t state{};
+  uchile_msgs::camera_frame_t frame{};
+  uchile_msgs::game_state_t game_state{};
+  uchile_msgs::ground_truth_t truth{};
+  RgbImage rgb, overview;
+  const auto start = std::chrono::steady_clock::now();
+  auto ball_pose = [&s] {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = s.physics->ReadBall().p_WBall;
+    return X;
+  };
+  const BodyId ball_body = *s.renderer->FindBody("ball");
+  for (int64_t tick = 0;; ++tick) {
+    const int64_t utime = s.clock->utime();
+    if (tick > 0) {
+      s.ApplyCommands(utime - kPeriodUs);
+      s.physics->Advance(kPeriod);
+    }
+    s.Judge(utime, &judged, &result);
+    s.renderer->SetLinkPoses(ball_body, {ball_pose()});
+    for (const SimRobot& robot : s.robots) s.renderer->SetLinkPoses(robot.body, s.physics->LinkPoses(robot.physics));
+    for (std::size_t i = 0; i < s.robots.size(); ++i) s.PublishSensors(tick, utime, i, s.robots[i], &state, &frame, &rgb);
+    if (tick % s.params.game_state_period_ticks == 0 || !judged.events.empty()) {
+      GameStateToMessage(judged.state, utime, &game_state);
+      s.bus->Publish(std::string(platform::kGameStateChannel), game_state);
+    }
+    s.PublishGroundTruth(utime, &truth);
+    if (s.video && tick % s.params.overview_period_ticks == 0) s.RecordVideoFrame(&overview);
+
+    s.clock->PublishTick();
+    s.clock->AwaitAcks();
+    s.recorder->WriteTick(*s.clock, s.process_names);
+    s.clock->Advance();
+    result.ticks = tick + 1;
+    result.simulated_seconds = static_cast<double>(result.ticks) * kPeriod;
+    if (on_progress && result.ticks % 125 == 0) {
+      on_progress({result.simulated_seconds,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                   result.score_blue, result.score_red, std::string(PhaseName(judged.state.phase))});
+    }
+    if (judged.state.phase == Phase::kFinished) break;
+  }
+  s.clock->PublishEnd();
+  s.processes.AwaitExit(5000);
+  if (s.video) s.video->Close();
+  return result;
+}
+
+}  // namespace uchile::sim
