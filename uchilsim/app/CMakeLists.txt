@@ -1,4 +1,7 @@
 # The simulator loop and the match runner (uchile-match).
+if(NOT TARGET uchile_sim_physics)
+  return()  # the physics is not in this tree yet
+endif()
 add_library(uchile_sim_app simulator.cc match_options.cc)
 target_include_directories(uchile_sim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(uchile_sim_app PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
