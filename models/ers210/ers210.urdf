@@ -553,13 +553,13 @@
   </joint>
   <link name="tail">
     <inertial>
-      <origin xyz="-0.03 0 0.0095" rpy="0 0 0"/>
+      <origin xyz="-0.027 0 0.0095" rpy="0 0 0"/>
       <mass value="0.005"/>  <!-- [WB-PROTO, U] -->
       <inertia ixx="1.2e-07" ixy="0" ixz="0" iyy="1.10167e-06" iyz="0" izz="1.10167e-06"/>
     </inertial>
-    <!-- x -55..-5, z 3.5..15.5 mm in the tail frame: above the torso box [U]. -->
+    <!-- x -52..-2, z 3.5..15.5 mm in the tail frame: above the torso box [U]. -->
     <collision name="tail">
-      <origin xyz="-0.030 0 0.0095" rpy="0 0 0"/>
+      <origin xyz="-0.027 0 0.0095" rpy="0 0 0"/>
       <geometry><box size="0.050 0.012 0.012"/></geometry>
     </collision>
     <visual name="tail">
