@@ -72,7 +72,8 @@ urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::filesystem::path& file) {
   std::string element;
   for (const auto& message : handler.errors) {
     const std::string found = UrdfElementOf(message);
-    if (!found.empty() && (element.empty() || (found.starts_with("joint") && element.starts_with("link")))) {
+    if (!found.empty() &&
+        (element.empty() || (found.starts_with("joint") && element.starts_with("link")))) {
       element = found;
     }
   }

@@ -9,8 +9,9 @@ namespace uchile::sim {
 
 ColorClass ColorClassFromMaterial(const std::string& material_name) {
   static const std::pair<const char*, ColorClass> kClasses[] = {
-      {"pink", ColorClass::kPink},     {"yellow", ColorClass::kYellow}, {"green", ColorClass::kGreen},
-      {"cyan", ColorClass::kCyan},     {"blue", ColorClass::kBlue},     {"red", ColorClass::kRed},
+      {"pink", ColorClass::kPink},     {"yellow", ColorClass::kYellow},
+      {"green", ColorClass::kGreen},   {"cyan", ColorClass::kCyan},
+      {"blue", ColorClass::kBlue},     {"red", ColorClass::kRed},
       {"orange", ColorClass::kOrange}, {"white", ColorClass::kWhite},
   };
   for (const auto& [name, color_class] : kClasses) {
@@ -93,7 +94,8 @@ Inertial UniformInertial(const std::vector<Collision>& collisions, double mass) 
       case Geometry::Type::kBox: {
         const Eigen::Vector3d s2 = g.box_size.cwiseProduct(g.box_size);
         part.volume = g.box_size.prod();
-        part.unit_moments = Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()) / 12.0;
+        part.unit_moments =
+            Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()) / 12.0;
         break;
       }
       case Geometry::Type::kSphere:
@@ -115,7 +117,8 @@ Inertial UniformInertial(const std::vector<Collision>& collisions, double mass) 
   }
   Inertial inertial;
   inertial.mass = mass;
-  for (const Part& part : parts) inertial.p_LCm += part.volume / total_volume * part.X_LG.translation();
+  for (const Part& part : parts)
+    inertial.p_LCm += part.volume / total_volume * part.X_LG.translation();
   for (const Part& part : parts) {
     const double m = mass * part.volume / total_volume;
     const Eigen::Matrix3d R = part.X_LG.linear();

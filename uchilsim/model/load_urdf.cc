@@ -1,8 +1,8 @@
 #include "uchilsim/model/load_urdf.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -55,7 +55,9 @@ class Loader {
   }
 
  private:
-  ConfigError Error(const std::string& what) const { return ConfigError(file_.string() + ": " + what); }
+  ConfigError Error(const std::string& what) const {
+    return ConfigError(file_.string() + ": " + what);
+  }
 
   // Depth first, so that every parent link and joint comes before its children.
   void AddTree(const urdf::Link& link, Description* description) {
@@ -84,12 +86,14 @@ class Loader {
     }
     for (std::size_t i = 0; i < source.collision_array.size(); ++i) {
       const urdf::Collision& in = *source.collision_array[i];
-      const std::string at = where + ": collision " + (in.name.empty() ? std::to_string(i) : Quoted(in.name));
+      const std::string at =
+          where + ": collision " + (in.name.empty() ? std::to_string(i) : Quoted(in.name));
       link.collisions.push_back({in.name, ToIsometry(in.origin), ConvertGeometry(in.geometry, at)});
     }
     for (std::size_t i = 0; i < source.visual_array.size(); ++i) {
       const urdf::Visual& in = *source.visual_array[i];
-      const std::string at = where + ": visual " + (in.name.empty() ? std::to_string(i) : Quoted(in.name));
+      const std::string at =
+          where + ": visual " + (in.name.empty() ? std::to_string(i) : Quoted(in.name));
       Visual visual;
       visual.name = in.name;
       visual.X_LG = ToIsometry(in.origin);
@@ -155,11 +159,13 @@ class Loader {
     const std::string where = at + ": mesh " + Quoted(filename);
     std::string name = filename;
     if (name.starts_with("package://")) {
-      throw Error(where + ": package:// paths are not supported; give a path relative to the URDF file");
+      throw Error(where +
+                  ": package:// paths are not supported; give a path relative to the URDF file");
     }
     if (name.starts_with("file://")) name = name.substr(7);
     if (name.empty()) throw Error(where + ": empty file name");
-    const fs::path path = (fs::path(name).is_absolute() ? fs::path(name) : folder_ / name).lexically_normal();
+    const fs::path path =
+        (fs::path(name).is_absolute() ? fs::path(name) : folder_ / name).lexically_normal();
     if (checked_meshes_.contains(path.string())) return path;
     std::error_code error;
     if (!fs::is_regular_file(path, error)) throw Error(where + ": no file " + path.string());
@@ -225,13 +231,15 @@ class Loader {
       const std::string where = "link " + Quoted(link.name) + ": inertial: ";
       const double mass = link.inertial.mass;
       const JointDescription* parent = description.ParentJoint(link.name);
-      if (!std::isfinite(mass) || mass < 0) throw Error(where + "mass must be positive, got " + Number(mass));
+      if (!std::isfinite(mass) || mass < 0)
+        throw Error(where + "mass must be positive, got " + Number(mass));
       if (mass == 0) {
         const bool fixed = parent && parent->type == JointDescription::Type::kFixed;
         is_static[link.name] = !parent || (fixed && is_static[parent->parent]);
         const bool frame = fixed && link.collisions.empty();
         if (!is_static[link.name] && !frame) {
-          throw Error(where + "mass must be positive (only the root of a static model, links fixed to it "
+          throw Error(where +
+                      "mass must be positive (only the root of a static model, links fixed to it "
                       "and collision-free frames on fixed joints may be massless)");
         }
         continue;
@@ -240,8 +248,9 @@ class Loader {
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(link.inertial.I_Cm);
       const Eigen::Vector3d moments = solver.eigenvalues();
       if (!link.inertial.I_Cm.allFinite() || !(moments.minCoeff() > 0)) {
-        throw Error(where + "inertia is not positive definite (principal moments " + Number(moments.x()) +
-                    ", " + Number(moments.y()) + ", " + Number(moments.z()) + " kg m^2)");
+        throw Error(where + "inertia is not positive definite (principal moments " +
+                    Number(moments.x()) + ", " + Number(moments.y()) + ", " + Number(moments.z()) +
+                    " kg m^2)");
       }
     }
   }

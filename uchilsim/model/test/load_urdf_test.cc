@@ -51,23 +51,27 @@ struct TinyModel {
     <collision name="block"><origin xyz="0 0 0.5"/><geometry><box size="1 2 3"/></geometry></collision>
     <visual name="skin"><geometry><box size="1 2 3"/></geometry><material name="green"/></visual>
   </link>
-  <joint name="head_pan" type=")") + joint_type + R"(">
+  <joint name="head_pan" type=")") +
+           joint_type + R"(">
     <parent link="base"/><child link="arm"/>
     <origin xyz="1 0 0" rpy="0 0 1.5707963267948966"/>
-    )" + axis + limit + R"(
+    )" + axis +
+           limit + R"(
   </joint>
   <link name="arm">
-    <inertial>)" + inertial_origin + R"(<mass value=")" + arm_mass + R"("/>)" + arm_inertia + R"(</inertial>
+    <inertial>)" +
+           inertial_origin + R"(<mass value=")" + arm_mass + R"("/>)" + arm_inertia + R"(</inertial>
     <collision name="ball"><geometry><sphere radius="0.25"/></geometry></collision>
     <collision name="rod"><origin xyz="0 0 1" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1" length="0.4"/></geometry></collision>
-    <visual name="shell"><geometry><mesh filename=")" + mesh + R"(" scale="2 2 2"/></geometry>)" +
-           arm_material + R"(</visual>
+    <visual name="shell"><geometry><mesh filename=")" +
+           mesh + R"(" scale="2 2 2"/></geometry>)" + arm_material + R"(</visual>
   </link>
   <joint name="tip_frame" type="fixed">
     <parent link="arm"/><child link="tip"/><origin xyz="0 0 2"/>
   </joint>
-  )" + tip_link + "\n" + tail;
+  )" + tip_link +
+           "\n" + tail;
   }
 };
 
@@ -130,7 +134,8 @@ TEST_F(LoadUrdf, ReadsRevoluteJointOriginAxisLimitsAndRobotJoint) {
   EXPECT_EQ(joint->child, "arm");
   EXPECT_TRUE(joint->X_PJ.translation().isApprox(Eigen::Vector3d(1, 0, 0)));
   // rpy yaw 90 deg: the joint frame's x is the parent's y.
-  EXPECT_TRUE((joint->X_PJ.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  EXPECT_TRUE(
+      (joint->X_PJ.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
   EXPECT_TRUE(joint->axis.isApprox(Eigen::Vector3d::UnitZ()));  // normalized from (0 0 2)
   EXPECT_DOUBLE_EQ(joint->lower, -1);
   EXPECT_DOUBLE_EQ(joint->upper, 1);
@@ -272,7 +277,8 @@ TEST_F(LoadUrdf, MissingMeshNamesFileLinkVisualAndMesh) {
   TinyModel model;
   model.mesh = "meshes/gone.obj";
   const std::string message = ErrorOf(model);
-  EXPECT_TRUE(Contains(message, file_.string() + ": link 'arm': visual 'shell': mesh 'meshes/gone.obj'"));
+  EXPECT_TRUE(
+      Contains(message, file_.string() + ": link 'arm': visual 'shell': mesh 'meshes/gone.obj'"));
   EXPECT_TRUE(Contains(message, (folder_ / "meshes" / "gone.obj").string()));
 }
 
@@ -281,7 +287,8 @@ TEST_F(LoadUrdf, MeshAssimpCannotReadNamesFileLinkAndMesh) {
   TinyModel model;
   model.mesh = "meshes/junk.stl";
   const std::string message = ErrorOf(model);
-  EXPECT_TRUE(Contains(message, file_.string() + ": link 'arm': visual 'shell': mesh 'meshes/junk.stl'"));
+  EXPECT_TRUE(
+      Contains(message, file_.string() + ": link 'arm': visual 'shell': mesh 'meshes/junk.stl'"));
   EXPECT_TRUE(Contains(message, "assimp cannot read"));
 }
 
@@ -295,7 +302,8 @@ TEST_F(LoadUrdf, UndefinedMaterialNamesFileLinkAndMaterial) {
   TinyModel model;
   model.arm_material = R"(<material name="chrome"/>)";
   const std::string message = ErrorOf(model);
-  EXPECT_TRUE(Contains(message, file_.string() + ": link 'arm': visual 'shell': material 'chrome'"));
+  EXPECT_TRUE(
+      Contains(message, file_.string() + ": link 'arm': visual 'shell': material 'chrome'"));
 }
 
 TEST_F(LoadUrdf, NegativeMassNamesFileAndLink) {
@@ -308,20 +316,24 @@ TEST_F(LoadUrdf, NegativeMassNamesFileAndLink) {
 TEST_F(LoadUrdf, ZeroMassOnAMovingLinkNamesFileAndLink) {
   TinyModel model;
   model.arm_mass = "0";
-  EXPECT_TRUE(Contains(ErrorOf(model), file_.string() + ": link 'arm': inertial: mass must be positive"));
+  EXPECT_TRUE(
+      Contains(ErrorOf(model), file_.string() + ": link 'arm': inertial: mass must be positive"));
 }
 
 TEST_F(LoadUrdf, AMasslessFrameWithACollisionIsRefused) {
   TinyModel model;
-  model.tip_link = R"(<link name="tip"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>)";
-  EXPECT_TRUE(Contains(ErrorOf(model), file_.string() + ": link 'tip': inertial: mass must be positive"));
+  model.tip_link =
+      R"(<link name="tip"><collision><geometry><sphere radius="0.1"/></geometry></collision></link>)";
+  EXPECT_TRUE(
+      Contains(ErrorOf(model), file_.string() + ": link 'tip': inertial: mass must be positive"));
 }
 
 TEST_F(LoadUrdf, NonPositiveDefiniteInertiaNamesFileAndLink) {
   TinyModel model;
   model.arm_inertia = R"(<inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/>)";
   const std::string message = ErrorOf(model);
-  EXPECT_TRUE(Contains(message, file_.string() + ": link 'arm': inertial: inertia is not positive definite"));
+  EXPECT_TRUE(Contains(
+      message, file_.string() + ": link 'arm': inertial: inertia is not positive definite"));
 }
 
 TEST_F(LoadUrdf, UnparsableMassNamesFileAndLink) {
@@ -387,7 +399,8 @@ TEST_F(LoadUrdf, LinkPoseComposesJointOriginsAndRotations) {
   // head_pan turns the arm a further 90 deg about z: arm x now along -x of the base.
   q[Joint::kHeadPan] = kPi / 2;
   const Eigen::Isometry3d X_BA = LinkPose(d, "arm", q);
-  EXPECT_TRUE((X_BA.linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
+  EXPECT_TRUE(
+      (X_BA.linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
   EXPECT_TRUE(LinkPose(d, "base", q).isApprox(Eigen::Isometry3d::Identity()));
   EXPECT_THROW(LinkPose(d, "nose", q), std::invalid_argument);
 }
@@ -399,7 +412,8 @@ TEST(UniformInertial, OneBoxHasTheTextbookMoments) {
   box.X_LG.translation() = Eigen::Vector3d(0.5, 0, 0);
   const Inertial inertial = UniformInertial({box}, 12);
   EXPECT_TRUE(inertial.p_LCm.isApprox(Eigen::Vector3d(0.5, 0, 0)));
-  EXPECT_TRUE(inertial.I_Cm.isApprox(Eigen::Matrix3d(Eigen::Vector3d(13, 10, 5).asDiagonal()), 1e-12));
+  EXPECT_TRUE(
+      inertial.I_Cm.isApprox(Eigen::Matrix3d(Eigen::Vector3d(13, 10, 5).asDiagonal()), 1e-12));
 }
 
 TEST(UniformInertial, SplitsMassByVolumeAndAddsTheParallelAxisTerms) {
@@ -412,7 +426,8 @@ TEST(UniformInertial, SplitsMassByVolumeAndAddsTheParallelAxisTerms) {
   b.X_LG.translation() = Eigen::Vector3d(-1, 0, 0);
   const Inertial inertial = UniformInertial({a, b}, 2);
   EXPECT_TRUE(inertial.p_LCm.isZero(1e-15));
-  EXPECT_TRUE(inertial.I_Cm.isApprox(Eigen::Matrix3d(Eigen::Vector3d(0.8, 2.8, 2.8).asDiagonal()), 1e-12));
+  EXPECT_TRUE(
+      inertial.I_Cm.isApprox(Eigen::Matrix3d(Eigen::Vector3d(0.8, 2.8, 2.8).asDiagonal()), 1e-12));
 }
 
 TEST(UniformInertial, TurnsACylinderByItsPose) {
@@ -424,7 +439,8 @@ TEST(UniformInertial, TurnsACylinderByItsPose) {
   c.X_LG.linear() = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const Inertial inertial = UniformInertial({c}, 12);
   // Axial 0.5 m r^2 = 6; across (3 r^2 + l^2) m / 12 = 7.
-  EXPECT_TRUE(inertial.I_Cm.isApprox(Eigen::Matrix3d(Eigen::Vector3d(6, 7, 7).asDiagonal()), 1e-12));
+  EXPECT_TRUE(
+      inertial.I_Cm.isApprox(Eigen::Matrix3d(Eigen::Vector3d(6, 7, 7).asDiagonal()), 1e-12));
 }
 
 TEST(UniformInertial, RefusesMeshesAndNothing) {

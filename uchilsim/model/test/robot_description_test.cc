@@ -1,7 +1,7 @@
-// Unit tests of the shipped robot descriptions, models/ers7/ers7.urdf and models/ers210/ers210.urdf,
-// loaded through uchilsim/model/load_urdf.h: every joint with Sony's limits (and the same ones
-// RobotModel reads), masses, uniform-density inertias, the joint signs docs/models.md states,
-// the standing geometry, the camera frame and the meshes.
+// Unit tests of the shipped robot descriptions, models/ers7/ers7.urdf and
+// models/ers210/ers210.urdf, loaded through uchilsim/model/load_urdf.h: every joint with Sony's
+// limits (and the same ones RobotModel reads), masses, uniform-density inertias, the joint signs
+// docs/models.md states, the standing geometry, the camera frame and the meshes.
 //
 // Frames: B is the body (root link) frame, +x forward, +y left, +z up; C the camera's optical
 // frame. Lengths in m, angles in rad.
@@ -10,11 +10,13 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <sstream>
 #include <string>
 
+#include "common/config.h"
 #include "common/robot_model.h"
 #include "uchilsim/model/description.h"
 #include "uchilsim/model/load_urdf.h"
@@ -26,6 +28,11 @@ namespace fs = std::filesystem;
 const fs::path kModels = fs::path(UCHILE_SOURCE_ROOT) / "models";
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+
 const Description& Ers7() {
   static const Description d = LoadUrdf(kModels / "ers7" / "ers7.urdf");
   return d;
@@ -36,9 +43,9 @@ const Description& Ers210() {
 }
 
 struct Robot {
-  const char* name;            // RobotModel name
+  const char* name;  // RobotModel name
   const Description& (*get)();
-  double stand_knee;           // the knee angle of Sony's drawn reference pose
+  double stand_knee;  // the knee angle of Sony's drawn reference pose
 };
 const std::array<Robot, 2> kRobots = {{{"ERS-7", Ers7, 30 * kDeg}, {"ERS-210", Ers210, 35 * kDeg}}};
 
@@ -52,7 +59,8 @@ const Collision& Paw(const Description& d, const std::string& leg) {
   throw std::runtime_error(leg + ": no paw sphere");
 }
 
-Eigen::Vector3d PawCentre(const Description& d, const std::string& leg, const JointArray<double>& q) {
+Eigen::Vector3d PawCentre(const Description& d, const std::string& leg,
+                          const JointArray<double>& q) {
   return LinkPose(d, leg + "_lower_leg", q) * Paw(d, leg).X_LG.translation();
 }
 
@@ -80,7 +88,8 @@ Ground GroundUnder(const Description& d, const JointArray<double>& q) {
 
 JointArray<double> StandPose(double knee) {
   JointArray<double> q;
-  for (Joint j : {Joint::kFrontLeftKnee, Joint::kFrontRightKnee, Joint::kRearLeftKnee, Joint::kRearRightKnee}) {
+  for (Joint j : {Joint::kFrontLeftKnee, Joint::kFrontRightKnee, Joint::kRearLeftKnee,
+                  Joint::kRearRightKnee}) {
     q[j] = knee;
   }
   return q;
@@ -142,13 +151,16 @@ TEST(RobotDescription, PositiveLegAnglesSwingLegsAwayFromTheBodyCentre) {
       const Eigen::Vector3d p0 = PawCentre(d, leg, zero);
       JointArray<double> q;
       q[*JointFromName(leg + "_rotator")] = 0.2;
-      EXPECT_GT(fore * (PawCentre(d, leg, q) - p0).x(), 0.01) << robot.name << " " << leg << " rotator";
+      EXPECT_GT(fore * (PawCentre(d, leg, q) - p0).x(), 0.01)
+          << robot.name << " " << leg << " rotator";
       q = zero;
       q[*JointFromName(leg + "_abductor")] = 0.2;
-      EXPECT_GT(side * (PawCentre(d, leg, q) - p0).y(), 0.01) << robot.name << " " << leg << " abductor";
+      EXPECT_GT(side * (PawCentre(d, leg, q) - p0).y(), 0.01)
+          << robot.name << " " << leg << " abductor";
       q = zero;
       q[*JointFromName(leg + "_knee")] = 0.2;
-      EXPECT_GT(fore * (PawCentre(d, leg, q) - p0).x(), 0.005) << robot.name << " " << leg << " knee";
+      EXPECT_GT(fore * (PawCentre(d, leg, q) - p0).x(), 0.005)
+          << robot.name << " " << leg << " knee";
     }
   }
 }
@@ -190,9 +202,11 @@ TEST(RobotDescription, TailSigns) {
   JointArray<double> q;
   q[Joint::kTailTilt] = 0.3;
   const Eigen::Vector3d tip7 = Ers7().FindLink("tail")->collisions.at(0).X_LG.translation();
-  EXPECT_GT(Point(Ers7(), "tail", q, tip7).x(), Point(Ers7(), "tail", {}, tip7).x() + 0.005);  // forward
+  EXPECT_GT(Point(Ers7(), "tail", q, tip7).x(),
+            Point(Ers7(), "tail", {}, tip7).x() + 0.005);  // forward
   const Eigen::Vector3d tip210 = Ers210().FindLink("tail")->collisions.at(0).X_LG.translation();
-  EXPECT_GT(Point(Ers210(), "tail", q, tip210).z(), Point(Ers210(), "tail", {}, tip210).z() + 0.003);  // up
+  EXPECT_GT(Point(Ers210(), "tail", q, tip210).z(),
+            Point(Ers210(), "tail", {}, tip210).z() + 0.003);  // up
 }
 
 // ------------------------------------------------------------ masses and inertias
@@ -207,9 +221,10 @@ std::string InertialXml(const Inertial& inertial) {
   std::ostringstream out;
   out.precision(6);
   const Eigen::Matrix3d& I = inertial.I_Cm;
-  out << "<origin xyz=\"" << inertial.p_LCm.x() << " " << inertial.p_LCm.y() << " " << inertial.p_LCm.z()
-      << "\" rpy=\"0 0 0\"/> <inertia ixx=\"" << I(0, 0) << "\" ixy=\"" << I(0, 1) << "\" ixz=\"" << I(0, 2)
-      << "\" iyy=\"" << I(1, 1) << "\" iyz=\"" << I(1, 2) << "\" izz=\"" << I(2, 2) << "\"/>";
+  out << "<origin xyz=\"" << inertial.p_LCm.x() << " " << inertial.p_LCm.y() << " "
+      << inertial.p_LCm.z() << "\" rpy=\"0 0 0\"/> <inertia ixx=\"" << I(0, 0) << "\" ixy=\""
+      << I(0, 1) << "\" ixz=\"" << I(0, 2) << "\" iyy=\"" << I(1, 1) << "\" iyz=\"" << I(1, 2)
+      << "\" izz=\"" << I(2, 2) << "\"/>";
   return out.str();
 }
 
@@ -221,11 +236,14 @@ TEST(RobotDescription, InertialsAreTheMassSpreadUniformlyOverTheCollisions) {
         continue;
       }
       const Inertial expected = UniformInertial(link.collisions, link.inertial.mass);
-      const double tensor_error = (link.inertial.I_Cm - expected.I_Cm).norm() / expected.I_Cm.norm();
+      const double tensor_error =
+          (link.inertial.I_Cm - expected.I_Cm).norm() / expected.I_Cm.norm();
       const double com_error = (link.inertial.p_LCm - expected.p_LCm).norm();
-      EXPECT_LT(tensor_error, 0.01) << robot.name << " link '" << link.name
-                                    << "': run tools/urdf_inertials, or write " << InertialXml(expected);
-      EXPECT_LT(com_error, 1e-5) << robot.name << " link '" << link.name << "': write " << InertialXml(expected);
+      EXPECT_LT(tensor_error, 0.01)
+          << robot.name << " link '" << link.name << "': run tools/urdf_inertials, or write "
+          << InertialXml(expected);
+      EXPECT_LT(com_error, 1e-5) << robot.name << " link '" << link.name << "': write "
+                                 << InertialXml(expected);
     }
   }
 }
@@ -245,9 +263,11 @@ void ExpectStandsOnItsPaws(const Robot& robot, const JointArray<double>& q, cons
     for (const Collision& c : link.collisions) {
       if (c.geometry.type != Geometry::Type::kBox) continue;
       for (int corner = 0; corner < 8; ++corner) {
-        const Eigen::Vector3d s((corner & 1) ? 0.5 : -0.5, (corner & 2) ? 0.5 : -0.5, (corner & 4) ? 0.5 : -0.5);
+        const Eigen::Vector3d s((corner & 1) ? 0.5 : -0.5, (corner & 2) ? 0.5 : -0.5,
+                                (corner & 4) ? 0.5 : -0.5);
         const Eigen::Vector3d p = X_BL * (c.X_LG * s.cwiseProduct(c.geometry.box_size));
-        EXPECT_GT(ground.n.dot(p) + ground.body_height, 0.005) << robot.name << " " << pose << " " << link.name;
+        EXPECT_GT(ground.n.dot(p) + ground.body_height, 0.005)
+            << robot.name << " " << pose << " " << link.name;
       }
     }
   }
@@ -258,7 +278,8 @@ TEST(RobotDescription, StandsWithTheBodyAbout14CmUpAtTheZeroPose) {
 }
 
 TEST(RobotDescription, StandsWithTheBodyAbout14CmUpInSonysReferencePose) {
-  for (const Robot& robot : kRobots) ExpectStandsOnItsPaws(robot, StandPose(robot.stand_knee), "reference pose");
+  for (const Robot& robot : kRobots)
+    ExpectStandsOnItsPaws(robot, StandPose(robot.stand_knee), "reference pose");
 }
 
 TEST(RobotDescription, Ers7ReferencePoseMatchesSonysDrawing) {
@@ -307,7 +328,8 @@ TEST(RobotDescription, Ers7CameraIs81MmAheadOfAndBelowTheNodAxis) {
   ExpectOpticalFrame(camera->X_PJ.linear(), "ERS-7 camera in the head");
   // At the zero pose: tilt1 axis (67.5, 0, 19.5) mm, tilt2 80 mm above it.
   const Eigen::Isometry3d X_BC = LinkPose(Ers7(), "camera", {});
-  EXPECT_TRUE(X_BC.translation().isApprox(Eigen::Vector3d(0.0675 + 0.08106, 0, 0.0195 + 0.080 - 0.0146), 1e-12));
+  EXPECT_TRUE(X_BC.translation().isApprox(
+      Eigen::Vector3d(0.0675 + 0.08106, 0, 0.0195 + 0.080 - 0.0146), 1e-12));
   ExpectOpticalFrame(X_BC.linear(), "ERS-7 camera at the zero pose");
 }
 
@@ -316,7 +338,8 @@ TEST(RobotDescription, Ers210CameraIs66MmAheadOfTheRollAxis) {
   ASSERT_NE(camera, nullptr);
   EXPECT_TRUE(camera->X_PJ.translation().isApprox(Eigen::Vector3d(0.0666, 0, 0), 1e-12));
   const Eigen::Isometry3d X_BC = LinkPose(Ers210(), "camera", {});
-  EXPECT_TRUE(X_BC.translation().isApprox(Eigen::Vector3d(0.075 + 0.0666, 0, 0.050 + 0.048), 1e-12));
+  EXPECT_TRUE(
+      X_BC.translation().isApprox(Eigen::Vector3d(0.075 + 0.0666, 0, 0.050 + 0.048), 1e-12));
   ExpectOpticalFrame(X_BC.linear(), "ERS-210 camera at the zero pose");
 }
 
@@ -334,20 +357,28 @@ TEST(RobotDescription, TheCameraLooksOutOfTheHead) {
 // ------------------------------------------------------------ collisions and visuals
 
 // Axis-aligned bounds of a collision in B at pose q.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> Bounds(const Eigen::Isometry3d& X_BG, const Geometry& g) {
+std::pair<Eigen::Vector3d, Eigen::Vector3d> Bounds(const Eigen::Isometry3d& X_BG,
+                                                   const Geometry& g) {
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
   const Eigen::Matrix3d R = X_BG.linear();
   switch (g.type) {
-    case Geometry::Type::kBox: half = R.cwiseAbs() * (g.box_size / 2); break;
-    case Geometry::Type::kSphere: half = Eigen::Vector3d::Constant(g.radius); break;
+    case Geometry::Type::kBox:
+      half = R.cwiseAbs() * (g.box_size / 2);
+      break;
+    case Geometry::Type::kSphere:
+      half = Eigen::Vector3d::Constant(g.radius);
+      break;
     case Geometry::Type::kCylinder: {
       const Eigen::Vector3d axis = R.col(2);
       for (int i = 0; i < 3; ++i) {
-        half[i] = std::abs(axis[i]) * g.length / 2 + g.radius * std::sqrt(std::max(0.0, 1 - axis[i] * axis[i]));
+        half[i] = std::abs(axis[i]) * g.length / 2 +
+                  g.radius * std::sqrt(std::max(0.0, 1 - axis[i] * axis[i]));
       }
       break;
     }
-    case Geometry::Type::kMesh: half = Eigen::Vector3d::Constant(1e9); break;
+    case Geometry::Type::kMesh:
+      half = Eigen::Vector3d::Constant(1e9);
+      break;
   }
   return {X_BG.translation() - half, X_BG.translation() + half};
 }
@@ -371,8 +402,9 @@ TEST(RobotDescription, CollisionsOfLinksNotJoinedDoNotOverlapAtTheZeroPose) {
             const auto [lo_a, hi_a] = Bounds(LinkPose(d, a.name, {}) * ca.X_LG, ca.geometry);
             const auto [lo_b, hi_b] = Bounds(LinkPose(d, b.name, {}) * cb.X_LG, cb.geometry);
             const Eigen::Vector3d depth = hi_a.cwiseMin(hi_b) - lo_a.cwiseMax(lo_b);
-            EXPECT_LT(depth.minCoeff(), 0.0) << robot.name << ": " << a.name << " '" << ca.name << "' and "
-                                             << b.name << " '" << cb.name << "' overlap";
+            EXPECT_LT(depth.minCoeff(), 0.0)
+                << robot.name << ": " << a.name << " '" << ca.name << "' and " << b.name << " '"
+                << cb.name << "' overlap";
           }
         }
       }
@@ -397,10 +429,100 @@ TEST(RobotDescription, EveryMassiveLinkHasBoxesOrSpheresAndAMeshVisual) {
                   fs::path(robot.get().source).parent_path() / "meshes");
         EXPECT_EQ(visual.color_class, ColorClass::kBackground) << link.name;
         const std::string& m = visual.material;
-        EXPECT_TRUE(m == "robot_body" || m == "robot_gray" || m == "robot_dark") << link.name << " " << m;
-        EXPECT_EQ(m == "robot_body", link.name == "body") << link.name << ": only the body wears the jacket";
+        EXPECT_TRUE(m == "robot_body" || m == "robot_gray" || m == "robot_dark")
+            << link.name << " " << m;
+        EXPECT_EQ(m == "robot_body", link.name == "body")
+            << link.name << ": only the body wears the jacket";
       }
     }
+  }
+}
+
+// ------------------------------------------------------------ broken copies of the ERS-7
+
+// models/ers7 copied to a temporary folder, then broken in one place.
+class BrokenErs7 : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    folder_ = fs::path(::testing::TempDir()) / "uchile_robot_description_test" / info->name();
+    fs::remove_all(folder_);
+    fs::create_directories(folder_.parent_path());
+    fs::copy(kModels / "ers7", folder_, fs::copy_options::recursive);
+    file_ = folder_ / "ers7.urdf";
+    std::ifstream in(file_);
+    text_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  void Replace(const std::string& from, const std::string& to) {
+    const auto at = text_.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text_.replace(at, from.size(), to);
+    std::ofstream(file_) << text_;
+  }
+  std::string ErrorOf(bool check_robot_joints = false) const {
+    try {
+      const Description d = LoadUrdf(file_);
+      if (check_robot_joints) CheckRobotJoints(d);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "expected a ConfigError";
+    return "";
+  }
+
+  fs::path folder_;
+  fs::path file_;
+  std::string text_;
+};
+
+TEST_F(BrokenErs7, TheUnbrokenCopyLoads) {
+  const Description d = LoadUrdf(file_);
+  EXPECT_NO_THROW(CheckRobotJoints(d));
+  EXPECT_EQ(fs::path(d.FindLink("body")->visuals.at(0).geometry.mesh_file),
+            folder_ / "meshes" / "body.obj");
+}
+
+TEST_F(BrokenErs7, AMissingRobotJointNamesFileAndJoint) {
+  Replace(R"(<joint name="front_left_knee")", R"(<joint name="front_left_elbow")");
+  const std::string message = ErrorOf(/*check_robot_joints=*/true);
+  EXPECT_TRUE(Contains(message, file_.string() + ": joint 'front_left_knee': missing"));
+}
+
+TEST_F(BrokenErs7, BadXmlNamesTheFile) {
+  Replace("</robot>", "</robt>");
+  EXPECT_TRUE(Contains(ErrorOf(), file_.string() + ": not a valid URDF"));
+}
+
+TEST_F(BrokenErs7, AKneeWithoutLimitsNamesFileAndJoint) {
+  Replace(
+      R"(<limit lower="-0.4363323129985824" upper="2.129301687433082" effort="5.4542" velocity="5.280"/>)",
+      "");
+  // The first knee in the file is the front left one.
+  EXPECT_TRUE(Contains(ErrorOf(), file_.string() + ": joint 'front_left_knee': "));
+}
+
+TEST_F(BrokenErs7, AMissingMeshNamesFileLinkVisualAndMesh) {
+  fs::remove(folder_ / "meshes" / "head_face.obj");
+  const std::string message = ErrorOf();
+  EXPECT_TRUE(Contains(
+      message, file_.string() + ": link 'head': visual 'face': mesh 'meshes/head_face.obj'"));
+}
+
+TEST_F(BrokenErs7, ANegativeMassNamesFileAndLink) {
+  Replace(R"(<mass value="0.613"/>)", R"(<mass value="-0.613"/>)");
+  EXPECT_TRUE(
+      Contains(ErrorOf(), file_.string() + ": link 'body': inertial: mass must be positive"));
+}
+
+TEST_F(BrokenErs7, RobotModelNamesTheUrdfWhenAJointIsMissing) {
+  Replace(R"(<joint name="tail_pan")", R"(<joint name="tail_roll")");
+  try {
+    RobotModel::LoadFile(folder_ / "interface.yaml");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(Contains(e.what(), file_.string() + ": joint 'tail_pan': missing"));
   }
 }
 
