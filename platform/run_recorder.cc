@@ -13,11 +13,12 @@ int64_t EncodedUtime(const void* data, std::size_t size) {
   return static_cast<int64_t>(value);
 }
 
-RunRecorder::RunRecorder(Bus& bus, const std::string& path)
+RunRecorder::RunRecorder(Bus& bus, const std::string& path, bool record_camera)
     : log_(std::make_unique<lcm::LogFile>(path, "w")) {
   if (!log_->good()) throw ConfigError("--log " + path + ": cannot be written");
-  bus.TapPublished([this](const std::string& channel, const void* data, std::size_t size) {
+  bus.TapPublished([this, record_camera](const std::string& channel, const void* data, std::size_t size) {
     if (channel == kHelloChannel) return;  // pids and wall time: not part of the run
+    if (!record_camera && channel.ends_with("/camera")) return;
     published_.emplace_back(channel, std::string(static_cast<const char*>(data), size));
   });
   // The processes' outputs are namespaced "<robot>/<topic>"; keep the last few of each.

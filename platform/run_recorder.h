@@ -24,8 +24,10 @@ namespace uchile::platform {
 class RunRecorder {
  public:
   /// Taps `bus`: everything it publishes, and the robot processes' outputs.
-  /// Throws ConfigError naming `path` when it cannot be written.
-  RunRecorder(Bus& bus, const std::string& path);
+  /// Camera images ("<robot>/camera", about 3 MB per robot and simulated
+  /// second) only with `record_camera`. Throws ConfigError naming `path` when
+  /// it cannot be written.
+  RunRecorder(Bus& bus, const std::string& path, bool record_camera = true);
 
   /// Writes one tick: what the clock published since the last call, then the
   /// outputs and acknowledgements of `processes` (in this order) for `tick`.

@@ -4,3 +4,5 @@ game_state_period_ticks: 50   # game_state at least every 0.4 s, and on every ch
 overview_width_px: 640        # overview camera (--video)
 overview_height_px: 480
 overview_period_ticks: 5      # one video frame every 40 ms (25 fps)
+joint_position_noise: 0.001   # rad, standard deviation of the encoders' noise (uniform, seeded)
+accelerometer_noise: 0.05     # m/s^2

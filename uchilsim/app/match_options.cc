@@ -26,6 +26,8 @@ Usage: uchile-match [options]
   --scene FILE        robot and ball placement (YAML); default: kick-off
   --output DIR        where result.json and match.lcm go (default ./match)
   --video             also write DIR/overview.mp4 from the overview camera
+  --log-camera        put the robots' camera images in match.lcm too (about 3 MB
+                      per robot and simulated second; off by default)
   --camera-dumps N    also write every Nth camera frame of every robot as DIR/frames/*.png
   --ack-timeout-ms MS a robot process silent this long is named and the match stops (default 2000)
   --quiet             no progress lines
@@ -33,7 +35,8 @@ Usage: uchile-match [options]
 
 Prints progress (simulated time, score, speed against real time) and the result.
 Writes DIR/result.json (deterministic: same seed, same file) and DIR/match.lcm (an
-LCM log of every message, stamped with simulated time; lcm-logplayer reads it).
+LCM log of every message, stamped with simulated time, camera images only with
+--log-camera; lcm-logplayer reads it; same seed, same file).
 Exit status: 0 when the match was played, 2 bad options or files, 3 a robot
 process died or stayed silent (it is named).
 )";
@@ -93,6 +96,7 @@ MatchOptions ParseMatchOptions(int argc, char** argv) {
     else if (arg == "--scene") options.scene = value();
     else if (arg == "--output") options.output_dir = value();
     else if (arg == "--video") options.video = true;
+    else if (arg == "--log-camera") options.log_camera = true;
     else if (arg == "--camera-dumps") options.camera_dump_every = static_cast<int>(WholeNumber(arg, value(), 1, 1000000));
     else if (arg == "--ack-timeout-ms") options.ack_timeout_ms = static_cast<int>(WholeNumber(arg, value(), 1, 600000));
     else if (arg == "--lcm-url") options.lcm_url = value();

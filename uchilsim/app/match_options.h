@@ -16,6 +16,7 @@ struct MatchOptions {
   std::string scene;                ///< scene YAML; default: kick-off placement
   std::string output_dir = "match"; ///< result.json, match.lcm, optional video and frames
   bool video = false;               ///< overview MP4
+  bool log_camera = false;          ///< camera images in match.lcm too (about 3 MB per robot and second)
   int camera_dump_every = 0;        ///< >0: PNG of every robot's Nth camera frame
   std::string lcm_url;              ///< default: a private bus inside the namespace
   std::string bin_dir;              ///< where perceptual and engine are

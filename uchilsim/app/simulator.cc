@@ -89,6 +89,11 @@ void ReadParams(ParamReader& reader, SimulatorParams* params) {
   reader.Read("overview_width_px", &params->overview_width_px);
   reader.Read("overview_height_px", &params->overview_height_px);
   reader.Read("overview_period_ticks", &params->overview_period_ticks);
+  reader.Read("joint_position_noise", &params->joint_position_noise);
+  reader.Read("accelerometer_noise", &params->accelerometer_noise);
+  if (!(params->joint_position_noise >= 0) || !(params->accelerometer_noise >= 0)) {
+    throw ConfigError(reader.source() + ": sensor noise must not be negative");
+  }
   for (const char* key : {"camera_period_ticks", "game_state_period_ticks", "overview_width_px",
                           "overview_height_px", "overview_period_ticks"}) {
     int value = 0;
@@ -132,6 +137,12 @@ struct Simulator::Impl {
   std::vector<ProcessName> process_names;
   std::size_t camera_link = 0;
   std::unique_ptr<VideoWriter> video;
+
+  /// Uniform noise of standard deviation `sigma`, from the match's generator.
+  double Noise(double sigma) {
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1)
+    return sigma * std::sqrt(3.0) * (2 * u - 1);
+  }
 
   explicit Impl(const MatchOptions& o)
       : options(o), config(fs::path(o.root) / "config", "", ""), rng(o.seed) {
@@ -177,7 +188,8 @@ struct Simulator::Impl {
     clock_options.ack_timeout_ms = o.ack_timeout_ms;
     clock = std::make_unique<LockstepClock>(*bus, clock_options);
     fs::create_directories(o.output_dir);
-    recorder = std::make_unique<platform::RunRecorder>(*bus, (fs::path(o.output_dir) / "match.lcm").string());
+    recorder = std::make_unique<platform::RunRecorder>(*bus, (fs::path(o.output_dir) / "match.lcm").string(),
+                                                       o.log_camera);
 
     for (const SceneRobot& entry : scene.robots) {
       const auto id = ParseRobotName(entry.name);
@@ -268,11 +280,13 @@ struct Simulator::Impl {
     state->velocity.resize(kNumJoints);
     state->effort.resize(kNumJoints);
     for (std::size_t j = 0; j < kNumJoints; ++j) {
-      state->position[j] = static_cast<float>(sensors.position.values[j]);
+      state->position[j] = static_cast<float>(sensors.position.values[j] + Noise(params.joint_position_noise));
       state->velocity[j] = static_cast<float>(sensors.velocity.values[j]);
       state->effort[j] = static_cast<float>(sensors.torque.values[j]);
     }
-    for (int a = 0; a < 3; ++a) state->acceleration[a] = static_cast<float>(sensors.acceleration_B[a]);
+    for (int a = 0; a < 3; ++a) {
+      state->acceleration[a] = static_cast<float>(sensors.acceleration_B[a] + Noise(params.accelerometer_noise));
+    }
     state->num_switches = static_cast<int8_t>(robot_model.switches.size());
     state->switch_pressed.assign(robot_model.switches.size(), false);
     for (std::size_t leg = 0; leg < kNumLegs && leg < robot_model.switches.size(); ++leg) {

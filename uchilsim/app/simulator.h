@@ -27,6 +27,9 @@ struct SimulatorParams {
   int overview_width_px = 640;         ///< overview camera (video)
   int overview_height_px = 480;
   int overview_period_ticks = 5;       ///< one video frame every 40 ms (25 fps)
+  /// Sensor noise, uniform with these standard deviations, from the match seed.
+  double joint_position_noise = 0.001;  ///< [rad] encoder noise
+  double accelerometer_noise = 0.05;    ///< [m/s^2]
 };
 void ReadParams(ParamReader& reader, SimulatorParams* params);
 
