@@ -24,6 +24,8 @@ Usage: uchile-match [options]
   --halves N          1 or 2 (default 2)
   --real-time         pace by the wall clock (default: lockstep, as fast as the machine allows)
   --scene FILE        robot and ball placement (YAML); default: kick-off
+  --scenario NAME     config layer config/scenarios/NAME/ over config/defaults/ for the
+                      simulator and the robots (e.g. quick: short Ready and Set phases)
   --output DIR        where result.json and match.lcm go (default ./match)
   --video             also write DIR/overview.mp4 from the overview camera
   --log-camera        put the robots' camera images in match.lcm too (about 3 MB
@@ -94,6 +96,7 @@ MatchOptions ParseMatchOptions(int argc, char** argv) {
     else if (arg == "--halves") options.halves = static_cast<int>(WholeNumber(arg, value(), 1, 2));
     else if (arg == "--real-time") options.real_time = true;
     else if (arg == "--scene") options.scene = value();
+    else if (arg == "--scenario") options.scenario = value();
     else if (arg == "--output") options.output_dir = value();
     else if (arg == "--video") options.video = true;
     else if (arg == "--log-camera") options.log_camera = true;

@@ -14,6 +14,7 @@ struct MatchOptions {
   int halves = 2;
   bool real_time = false;           ///< default: lockstep as fast as the machine allows
   std::string scene;                ///< scene YAML; default: kick-off placement
+  std::string scenario;             ///< config layer (config/scenarios/<name>/) for the simulator and robots
   std::string output_dir = "match"; ///< result.json, match.lcm, optional video and frames
   bool video = false;               ///< overview MP4
   bool log_camera = false;          ///< camera images in match.lcm too (about 3 MB per robot and second)

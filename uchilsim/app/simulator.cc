@@ -145,7 +145,10 @@ struct Simulator::Impl {
   }
 
   explicit Impl(const MatchOptions& o)
-      : options(o), config(fs::path(o.root) / "config", "", ""), rng(o.seed) {
+      : options(o), config(fs::path(o.root) / "config", "", o.scenario), rng(o.seed) {
+    if (!o.scenario.empty() && !fs::is_directory(fs::path(o.root) / "config/scenarios" / o.scenario)) {
+      throw ConfigError("--scenario " + o.scenario + ": no folder config/scenarios/" + o.scenario);
+    }
     params = LoadParams<SimulatorParams>(config, "simulator", &origins);
     field = FieldSpec::Load(fs::path(o.root) / "models/field/field_2005.yaml");
     field_description = BuildFieldDescription(field);
@@ -215,10 +218,11 @@ struct Simulator::Impl {
     for (const SimRobot& robot : robots) {
       for (const char* process : {"perceptual", "engine"}) {
         process_names.push_back({robot.name, process});
-        processes.Spawn(robot.name + "/" + process,
-                        {o.bin_dir + "/" + process, "--robot", robot.name, "--model", o.model, "--lcm-url", o.lcm_url,
-                         "--config", (fs::path(o.root) / "config").string(), "--models",
-                         (fs::path(o.root) / "models").string()});
+        std::vector<std::string> argv = {o.bin_dir + "/" + process, "--robot", robot.name, "--model", o.model,
+                                         "--lcm-url", o.lcm_url, "--config", (fs::path(o.root) / "config").string(),
+                                         "--models", (fs::path(o.root) / "models").string()};
+        if (!o.scenario.empty()) argv.insert(argv.end(), {"--scenario", o.scenario});
+        processes.Spawn(robot.name + "/" + process, argv);
       }
     }
   }
