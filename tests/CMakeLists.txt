@@ -16,5 +16,8 @@ uchile_add_process_test(integration.lockstep integration/lockstep_test.py LABELS
 uchile_add_process_test(integration.failures integration/failure_test.py LABELS protocol integration TIMEOUT 120)
 uchile_add_process_test(integration.determinism integration/determinism_test.py LABELS protocol regression TIMEOUT 180)
 uchile_add_process_test(integration.log_replay integration/log_replay_test.py LABELS protocol tools integration TIMEOUT 180)
+if(TARGET uchile-match)
+  uchile_add_process_test(integration.match integration/match_test.py LABELS sim integration regression TIMEOUT 600)
+endif()
 
 add_subdirectory(benchmark)
