@@ -184,6 +184,7 @@ class LockstepClock {
 
  private:
   void OnAck(const uchile_msgs::tick_ack_t& ack);
+  void PublishClock(bool end_of_run);
   bool OutputsMissing(std::string* missing) const;
 
   struct RobotTick {
@@ -203,7 +204,6 @@ class LockstepClock {
   std::map<ProcessName, std::chrono::steady_clock::time_point> last_heard_;
   std::chrono::steady_clock::time_point tick_published_;
   std::chrono::steady_clock::time_point next_wall_tick_;
-  std::chrono::steady_clock::time_point run_started_;
   Stats stats_;
   std::function<void()> watchdog_;
 };
