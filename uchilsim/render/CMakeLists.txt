@@ -11,6 +11,10 @@ add_library(uchile_sim_render
   renderer.cc
   yuv.cc)
 target_include_directories(uchile_sim_render PUBLIC ${PROJECT_SOURCE_DIR})
+# The per-sample loops of the camera model and the YUV conversion run on every
+# robot frame (250 per simulated second); -O3 lets GCC vectorise them (-O2 of
+# RelWithDebInfo does not). Debug builds stay unoptimised.
+set_source_files_properties(camera_model.cc yuv.cc PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 # OpenCV and the GL headers are not ours to warn about.
 target_include_directories(uchile_sim_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(uchile_sim_render

@@ -103,103 +103,125 @@ CameraModel::CameraModel(const CameraModelParams& params) : params_(params) {
 }
 
 void CameraModel::Blur(int width, int height) {
+  // Separable: rows into scratch_, then columns back into work_. Interleaved
+  // RGB rows are flat arrays in which the tap k of element i sits at i + 3k.
   const int r = params_.blur.radius_px;
-  const auto w = static_cast<std::ptrdiff_t>(width), h = static_cast<std::ptrdiff_t>(height);
-  auto at = [](std::ptrdiff_t x, std::ptrdiff_t y, std::ptrdiff_t stride) { return (y * stride + x) * 3; };
-  // Horizontal pass: work_ -> scratch_.
-  for (std::ptrdiff_t y = 0; y < h; ++y) {
-    for (std::ptrdiff_t x = 0; x < w; ++x) {
-      float acc[3] = {0, 0, 0};
-      for (int k = -r; k <= r; ++k) {
-        const std::ptrdiff_t xs = std::clamp<std::ptrdiff_t>(x + k, 0, w - 1);
-        const float weight = kernel_[static_cast<std::size_t>(k + r)];
-        const float* p = &work_[static_cast<std::size_t>(at(xs, y, w))];
-        acc[0] += weight * p[0];
-        acc[1] += weight * p[1];
-        acc[2] += weight * p[2];
-      }
-      float* out = &scratch_[static_cast<std::size_t>(at(x, y, w))];
-      out[0] = acc[0];
-      out[1] = acc[1];
-      out[2] = acc[2];
+  const auto w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
+  const std::size_t row = 3 * w, pad = 3 * static_cast<std::size_t>(r);
+  padded_row_.resize(row + 2 * pad);
+  const std::size_t taps = kernel_.size();
+  for (std::size_t y = 0; y < h; ++y) {
+    const float* in = &work_[y * row];
+    float* padded = padded_row_.data();
+    for (std::size_t i = 0; i < pad; ++i) {  // edges clamped: repeat the first and last pixel
+      padded[i] = in[i % 3];
+      padded[pad + row + i] = in[row - 3 + i % 3];
+    }
+    std::copy(in, in + row, padded + pad);
+    float* out = &scratch_[y * row];
+    std::fill(out, out + row, 0.0f);
+    for (std::size_t k = 0; k < taps; ++k) {
+      const float weight = kernel_[k];
+      const float* src = padded + 3 * k;
+      for (std::size_t i = 0; i < row; ++i) out[i] += weight * src[i];
     }
   }
-  // Vertical pass: scratch_ -> work_.
-  for (std::ptrdiff_t y = 0; y < h; ++y) {
-    for (std::ptrdiff_t x = 0; x < w; ++x) {
-      float acc[3] = {0, 0, 0};
-      for (int k = -r; k <= r; ++k) {
-        const std::ptrdiff_t ys = std::clamp<std::ptrdiff_t>(y + k, 0, h - 1);
-        const float weight = kernel_[static_cast<std::size_t>(k + r)];
-        const float* p = &scratch_[static_cast<std::size_t>(at(x, ys, w))];
-        acc[0] += weight * p[0];
-        acc[1] += weight * p[1];
-        acc[2] += weight * p[2];
-      }
-      float* out = &work_[static_cast<std::size_t>(at(x, y, w))];
-      out[0] = acc[0];
-      out[1] = acc[1];
-      out[2] = acc[2];
+  for (std::size_t y = 0; y < h; ++y) {
+    float* out = &work_[y * row];
+    std::fill(out, out + row, 0.0f);
+    for (std::size_t k = 0; k < taps; ++k) {
+      const auto ys = static_cast<std::size_t>(
+          std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(y + k) - r, 0, static_cast<std::ptrdiff_t>(h) - 1));
+      const float weight = kernel_[k];
+      const float* src = &scratch_[ys * row];
+      for (std::size_t i = 0; i < row; ++i) out[i] += weight * src[i];
     }
   }
 }
 
-void CameraModel::Vignette(int width, int height) {
-  if (vignette_size_[0] != width || vignette_size_[1] != height) {
-    vignette_size_ = {width, height};
-    vignette_gain_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-    const double cx = width / 2.0, cy = height / 2.0;
-    const double corner2 = cx * cx + cy * cy;
-    for (int y = 0; y < height; ++y) {
-      for (int x = 0; x < width; ++x) {
-        const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
-        vignette_gain_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] =
-            static_cast<float>(1.0 - params_.vignetting.strength * (dx * dx + dy * dy) / corner2);
-      }
+void CameraModel::UpdateGains(int width, int height) {
+  if (gain_size_[0] == width && gain_size_[1] == height) return;
+  gain_size_ = {width, height};
+  gain_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
+  const double cx = width / 2.0, cy = height / 2.0;
+  const double corner2 = cx * cx + cy * cy;
+  std::array<double, 3> cast{1, 1, 1};
+  if (params_.color_cast.enabled) cast = params_.color_cast.gains;
+  float* g = gain_.data();
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
+      const double vignette =
+          params_.vignetting.enabled ? 1.0 - params_.vignetting.strength * (dx * dx + dy * dy) / corner2 : 1.0;
+      for (std::size_t c = 0; c < 3; ++c) *g++ = static_cast<float>(vignette * cast[c]);
     }
   }
-  const std::size_t n = vignette_gain_.size();
+}
+
+namespace {
+
+// The last pass, one loop per combination so that each vectorises:
+// out = round(clamp(in * gain + noise, 0, 255)).
+template <typename In, bool kGain, bool kNoise>
+void FinalPass(const In* in, const float* gain, const float* noise, std::uint8_t* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
-    work_[3 * i] *= vignette_gain_[i];
-    work_[3 * i + 1] *= vignette_gain_[i];
-    work_[3 * i + 2] *= vignette_gain_[i];
+    float v = static_cast<float>(in[i]);
+    if constexpr (kGain) v *= gain[i];
+    if constexpr (kNoise) v += noise[i];
+    // Round half up, then clamp as integers (|v| < 2000: no overflow); this
+    // form vectorises, float clamping with std::min/max does not.
+    int level = static_cast<int>(v + 0.5f);
+    level = level < 0 ? 0 : level;
+    level = level > 255 ? 255 : level;
+    out[i] = static_cast<std::uint8_t>(level);
   }
 }
+
+template <typename In>
+void FinalPass(const In* in, const float* gain, const float* noise, std::uint8_t* out, std::size_t n) {
+  if (gain && noise) {
+    FinalPass<In, true, true>(in, gain, noise, out, n);
+  } else if (gain) {
+    FinalPass<In, true, false>(in, gain, noise, out, n);
+  } else if (noise) {
+    FinalPass<In, false, true>(in, gain, noise, out, n);
+  } else {
+    FinalPass<In, false, false>(in, gain, noise, out, n);
+  }
+}
+
+}  // namespace
 
 void CameraModel::Apply(RgbImage* image, std::mt19937_64& rng) {
   const bool blur = params_.blur.enabled && params_.blur.radius_px > 0;
-  const bool any = blur || params_.vignetting.enabled || params_.color_cast.enabled || params_.noise.enabled;
-  if (!any || image->pixels.empty()) return;
+  const bool gains = params_.vignetting.enabled || params_.color_cast.enabled;
+  const bool noise = params_.noise.enabled;
+  if (!(blur || gains || noise) || image->pixels.empty()) return;
   const std::size_t n = image->pixels.size();
-  work_.resize(n);
-  if (blur) scratch_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) work_[i] = image->pixels[i];
-
-  if (blur) Blur(image->width, image->height);
-  if (params_.vignetting.enabled) Vignette(image->width, image->height);
-  if (params_.color_cast.enabled) {
-    const float gains[3] = {static_cast<float>(params_.color_cast.gains[0]),
-                            static_cast<float>(params_.color_cast.gains[1]),
-                            static_cast<float>(params_.color_cast.gains[2])};
-    for (std::size_t i = 0; i < n; ++i) work_[i] *= gains[i % 3];
+  if (blur) {
+    work_.resize(n);
+    scratch_.resize(n);
+    std::copy(image->pixels.begin(), image->pixels.end(), work_.begin());
+    Blur(image->width, image->height);
   }
-  if (params_.noise.enabled) {
+  if (gains) UpdateGains(image->width, image->height);
+  if (noise) {
     // One 64-bit draw gives five 12-bit table indices.
+    noise_.resize(n);
     const float sigma = static_cast<float>(params_.noise.sigma * 255.0);
-    std::uint64_t bits = 0;
-    int left = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (left == 0) {
-        bits = rng();
-        left = 5;
-      }
-      work_[i] += sigma * normal_quantiles_[bits & 0xFFF];
-      bits >>= 12;
-      --left;
+    std::size_t i = 0;
+    for (; i + 5 <= n; i += 5) {
+      std::uint64_t bits = rng();
+      for (std::size_t k = 0; k < 5; ++k, bits >>= 12) noise_[i + k] = sigma * normal_quantiles_[bits & 0xFFF];
     }
+    for (std::uint64_t bits = rng(); i < n; ++i, bits >>= 12) noise_[i] = sigma * normal_quantiles_[bits & 0xFFF];
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    image->pixels[i] = static_cast<std::uint8_t>(std::clamp(std::lround(work_[i]), 0L, 255L));
+  const float* gain = gains ? gain_.data() : nullptr;
+  const float* noise_values = noise ? noise_.data() : nullptr;
+  if (blur) {
+    FinalPass(work_.data(), gain, noise_values, image->pixels.data(), n);
+  } else {
+    FinalPass(image->pixels.data(), gain, noise_values, image->pixels.data(), n);
   }
 }
 

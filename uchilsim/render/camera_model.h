@@ -67,14 +67,16 @@ class CameraModel {
 
  private:
   void Blur(int width, int height);
-  void Vignette(int width, int height);
+  void UpdateGains(int width, int height);
 
   CameraModelParams params_;
   std::vector<float> kernel_;                  // 2r+1 blur taps, normalised
   std::array<float, 4096> normal_quantiles_{};  // standard normal at (i + 0.5) / 4096
   std::vector<float> work_, scratch_;           // interleaved float RGB
-  std::vector<float> vignette_gain_;            // per pixel, for vignette_size_
-  std::array<int, 2> vignette_size_{0, 0};
+  std::vector<float> padded_row_;               // one row with r pixels each side
+  std::vector<float> noise_;                    // per sample, this frame
+  std::vector<float> gain_;                     // vignetting x colour cast per sample, for gain_size_
+  std::array<int, 2> gain_size_{0, 0};
 };
 
 }  // namespace uchile::sim

@@ -47,6 +47,8 @@ options:
   --no-camera-model     the robot camera frame as rendered, without blur,
                         vignetting, colour cast and noise
   --seed N              seed of the camera model's noise (default 1)
+  --supersampling N     render N x N samples per pixel and average (default 1,
+                        as the simulator renders by default)
   --classes             also write robot_camera_classes.png (ground-truth classes)
   --source-root DIR     repository root with models/ and config/ (default: the
                         source tree this program was built from)
@@ -63,6 +65,7 @@ struct Options {
   bool camera_model = true;
   unsigned long seed = 1;
   bool classes = false;
+  int supersampling = 1;
   std::filesystem::path source_root = UCHILE_SOURCE_ROOT;
 };
 
@@ -112,6 +115,8 @@ Options Parse(int argc, char** argv) {
       o.camera_model = false;
     } else if (arg == "--seed") {
       o.seed = static_cast<unsigned long>(integer(value()));
+    } else if (arg == "--supersampling") {
+      o.supersampling = integer(value());
     } else if (arg == "--classes") {
       o.classes = true;
     } else if (arg == "--source-root") {
@@ -136,10 +141,12 @@ int Run(const Options& o) {
     throw ConfigError("option --out-dir: '" + o.out_dir.string() + "' is not a folder");
   }
 
-  Renderer renderer;
+  RendererOptions render_options;
+  render_options.supersampling = o.supersampling;
+  Renderer renderer(render_options);
   renderer.AddBody(BuildFieldDescription(field), "field");
   const BodyId ball = renderer.AddBody(BuildBallDescription(field), "ball");
-  const Eigen::Vector2d p_FBall(-0.3, 0.6);
+  const Eigen::Vector2d p_FBall(-0.15, 0.05);
   renderer.SetLinkPoses(ball, {Translation(p_FBall.x(), p_FBall.y(), field.ball_radius)});
 
   // Overview: above the right sideline (y < 0), looking at the centre of the field.
@@ -158,10 +165,10 @@ int Run(const Options& o) {
     }
   }
 
-  // Robot camera: head 0.2 m above the own half, turned 31 deg right of +x and
+  // Robot camera: 0.2 m above the own half, turned 22 deg right of +x and
   // pitched 10 deg down: the sky-blue goal, the pink-over-sky-blue beacon and the ball.
-  const Eigen::Vector3d p_FEye(-1.0, 1.0, 0.20);
-  const double yaw = -31 * kDeg, pitch = -10 * kDeg;
+  const Eigen::Vector3d p_FEye(-0.8, 0.3, 0.20);
+  const double yaw = -22 * kDeg, pitch = -10 * kDeg;
   const Eigen::Vector3d forward(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
   const Eigen::Isometry3d X_FC = LookAt(p_FEye, p_FEye + forward);
   renderer.RenderCamera(X_FC, robot.camera, &image);

@@ -43,27 +43,39 @@ struct TriangleSoup {
   std::size_t size() const { return positions.size() / 9; }
 };
 
-TriangleSoup TessellateBox(const Eigen::Vector3d& size) {
+// Each face is a grid of cells no longer than `cell` along either side, so that
+// wireframe and point modes show large surfaces (the carpet) as surfaces; the
+// grids of two faces agree along their shared edge (no T-junctions).
+TriangleSoup TessellateBox(const Eigen::Vector3d& size, double cell) {
   TriangleSoup soup;
   const Eigen::Vector3d h = size / 2;
+  std::array<int, 3> cells{};
+  for (int i = 0; i < 3; ++i) cells[static_cast<std::size_t>(i)] = std::max(1, static_cast<int>(std::ceil(size[i] / cell - 1e-9)));
   // For each axis and side: a face with outward normal +-e_axis.
   for (int axis = 0; axis < 3; ++axis) {
     for (double side : {-1.0, 1.0}) {
       const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      auto corner = [&](double su, double sv) {
+      const int nu = cells[static_cast<std::size_t>(u)], nv = cells[static_cast<std::size_t>(v)];
+      auto corner = [&](int iu, int iv) {
         Eigen::Vector3d p;
         p[axis] = side * h[axis];
-        p[u] = su * h[u];
-        p[v] = sv * h[v];
+        p[u] = -h[u] + size[u] * iu / nu;
+        p[v] = -h[v] + size[v] * iv / nv;
         return p;
       };
-      // e_u x e_v = e_axis: counter-clockwise in (u, v) faces +axis.
-      if (side > 0) {
-        soup.Flat(corner(-1, -1), corner(1, -1), corner(1, 1));
-        soup.Flat(corner(-1, -1), corner(1, 1), corner(-1, 1));
-      } else {
-        soup.Flat(corner(-1, -1), corner(1, 1), corner(1, -1));
-        soup.Flat(corner(-1, -1), corner(-1, 1), corner(1, 1));
+      for (int iu = 0; iu < nu; ++iu) {
+        for (int iv = 0; iv < nv; ++iv) {
+          const Eigen::Vector3d a = corner(iu, iv), b = corner(iu + 1, iv), c = corner(iu + 1, iv + 1),
+                                d = corner(iu, iv + 1);
+          // e_u x e_v = e_axis: counter-clockwise in (u, v) faces +axis.
+          if (side > 0) {
+            soup.Flat(a, b, c);
+            soup.Flat(a, c, d);
+          } else {
+            soup.Flat(a, c, b);
+            soup.Flat(a, d, c);
+          }
+        }
       }
     }
   }
@@ -209,12 +221,17 @@ struct Renderer::Impl {
   std::map<std::string, GeometryLists> geometries;
   std::vector<Body> bodies;
   std::vector<GLuint> lists;  // every list made, for the destructor
+  std::vector<std::uint8_t> samples;  // supersampled RGB before the box filter
   long triangles = 0;
 
   explicit Impl(const RendererOptions& o) : options(o) {
     if (options.width_px <= 0 || options.height_px <= 0) {
       throw std::runtime_error("Renderer: framebuffer size must be positive");
     }
+    if (options.supersampling < 1 || options.supersampling > 4) {
+      throw std::runtime_error("Renderer: supersampling must be 1 to 4, got " + std::to_string(options.supersampling));
+    }
+    if (!(options.box_cell > 0)) throw std::runtime_error("Renderer: box_cell must be positive");
     context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (context == nullptr) throw std::runtime_error("Renderer: OSMesaCreateContextExt failed");
     Bind(options.width_px, options.height_px);
@@ -268,8 +285,6 @@ struct Renderer::Impl {
     glLightfv(GL_LIGHT0, GL_SPECULAR, none);
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
     glEnable(GL_LIGHT0);
-    glPointSize(2.0f);
-    glLineWidth(1.0f);
   }
 
   GLuint NewList() {
@@ -284,7 +299,7 @@ struct Renderer::Impl {
     if (auto it = geometries.find(key); it != geometries.end()) return it->second;
     TriangleSoup soup;
     switch (g.type) {
-      case Geometry::Type::kBox: soup = TessellateBox(g.box_size); break;
+      case Geometry::Type::kBox: soup = TessellateBox(g.box_size, options.box_cell); break;
       case Geometry::Type::kSphere: soup = TessellateSphere(g.radius, options.sphere_slices, options.sphere_stacks); break;
       case Geometry::Type::kCylinder: soup = TessellateCylinder(g.radius, g.length, options.cylinder_slices); break;
       case Geometry::Type::kMesh: soup = LoadMesh(g.mesh_file, g.mesh_scale); break;
@@ -401,7 +416,6 @@ struct Renderer::Impl {
 
   // Binds, sets the viewport and clears to `clear`.
   void Begin(const CameraSpec& camera, const Eigen::Vector3d& clear) {
-    CheckCamera(camera);
     Bind(camera.width_px, camera.height_px);
     glViewport(0, 0, camera.width_px, camera.height_px);
     glScissor(0, 0, camera.width_px, camera.height_px);
@@ -501,18 +515,52 @@ std::optional<BodyId> Renderer::FindBody(const std::string& instance_name) const
 
 void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, RgbImage* image,
                             RenderMode mode) {
-  impl_->Begin(camera, impl_->options.background_rgb);
+  Impl::CheckCamera(camera);
+  const int s = impl_->options.supersampling;
+  CameraSpec rendered = camera;  // same fields of view, s times the pixels
+  rendered.width_px *= s;
+  rendered.height_px *= s;
+  impl_->Begin(rendered, impl_->options.background_rgb);
   using Pass = Impl::Pass;
   const Pass pass = mode == RenderMode::kSolid       ? Pass::kLit
                     : mode == RenderMode::kWireframe ? Pass::kWireframe
                     : mode == RenderMode::kPoints    ? Pass::kPoints
                                                      : Pass::kBoxes;
-  impl_->Draw(X_FC, camera, pass);
+  glLineWidth(static_cast<GLfloat>(s));
+  glPointSize(static_cast<GLfloat>(2 * s));
+  impl_->Draw(X_FC, rendered, pass);
   image->Resize(camera.width_px, camera.height_px);
-  Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());
+  if (s == 1) {
+    Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());
+    return;
+  }
+  // Box filter of s x s samples per pixel, rounded to nearest.
+  std::vector<std::uint8_t>& samples = impl_->samples;
+  samples.resize(static_cast<std::size_t>(rendered.width_px) * static_cast<std::size_t>(rendered.height_px) * 3);
+  Impl::ReadBack(rendered.width_px, rendered.height_px, GL_RGB, 3, samples.data());
+  const auto big_row = static_cast<std::size_t>(rendered.width_px) * 3;
+  const auto us = static_cast<std::size_t>(s);
+  const unsigned count = static_cast<unsigned>(s * s);
+  for (int y = 0; y < camera.height_px; ++y) {
+    for (int x = 0; x < camera.width_px; ++x) {
+      unsigned sum[3] = {0, 0, 0};
+      for (std::size_t dy = 0; dy < us; ++dy) {
+        const std::uint8_t* p =
+            &samples[(static_cast<std::size_t>(y) * us + dy) * big_row + static_cast<std::size_t>(x) * us * 3];
+        for (std::size_t dx = 0; dx < us; ++dx, p += 3) {
+          sum[0] += p[0];
+          sum[1] += p[1];
+          sum[2] += p[2];
+        }
+      }
+      std::uint8_t* out = image->At(x, y);
+      for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>((sum[c] + count / 2) / count);
+    }
+  }
 }
 
 void Renderer::RenderClasses(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, ClassImage* image) {
+  Impl::CheckCamera(camera);
   impl_->Begin(camera, Eigen::Vector3d::Zero());
   impl_->Draw(X_FC, camera, Impl::Pass::kClasses);
   image->Resize(camera.width_px, camera.height_px);
@@ -520,6 +568,7 @@ void Renderer::RenderClasses(const Eigen::Isometry3d& X_FC, const CameraSpec& ca
 }
 
 void Renderer::RenderClearOnly(const CameraSpec& camera, RgbImage* image) {
+  Impl::CheckCamera(camera);
   impl_->Begin(camera, impl_->options.background_rgb);
   image->Resize(camera.width_px, camera.height_px);
   Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());

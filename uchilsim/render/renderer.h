@@ -73,6 +73,11 @@ struct RendererOptions {
   double far_clip = 100.0;                           ///< [m]
   int sphere_slices = 32, sphere_stacks = 16;        ///< tessellation
   int cylinder_slices = 32;
+  double box_cell = 0.25;  ///< [m] box faces are grids of cells at most this long (wireframe, points)
+  /// Robot and overview camera images (not class images) are rendered at this
+  /// many times the resolution and box-filtered down (anti-aliasing of thin,
+  /// distant lines); 1 renders at the camera's resolution.
+  int supersampling = 1;
 };
 
 struct BodyId {

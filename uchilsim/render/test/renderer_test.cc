@@ -301,6 +301,44 @@ TEST_F(RendererTest, SameInputsGiveTheSameBytesAcrossFramesSizesAndRenderers) {
   EXPECT_EQ(first.pixels, other.pixels);
 }
 
+TEST_F(RendererTest, SupersamplingKeepsTheGeometryAndFlatColours) {
+  RendererOptions options;
+  options.supersampling = 2;
+  Renderer supersampled(options);
+  supersampled.AddBody(field_description_, "field");
+  const BodyId ball = supersampled.AddBody(ball_description_, "ball");
+  supersampled.SetLinkPoses(ball, {Translation(0.9, 0.35, spec_.ball_radius)});
+  PlaceBall(0.9, 0.35);
+  const CameraSpec camera = Ers7Camera();
+  const Eigen::Isometry3d X_FC = CameraAt({0, 0, 0.25}, {1, 0.1, 0.05});
+  RgbImage plain, smooth;
+  renderer_.RenderCamera(X_FC, camera, &plain);
+  supersampled.RenderCamera(X_FC, camera, &smooth);
+  ASSERT_EQ(smooth.width, camera.width_px);
+  ASSERT_EQ(smooth.height, camera.height_px);
+  EXPECT_NE(smooth.pixels, plain.pixels);  // edges are averaged
+  const std::uint8_t* a = plain.At(104, 150);  // carpet, away from any edge
+  const std::uint8_t* b = smooth.At(104, 150);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 1);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weight = 0;
+  for (int y = 0; y < smooth.height; ++y) {
+    for (int x = 0; x < smooth.width; ++x) {
+      if (OrangeIsh(smooth.At(x, y))) {
+        sum += Eigen::Vector2d(x + 0.5, y + 0.5);
+        weight += 1;
+      }
+    }
+  }
+  ASSERT_GT(weight, 20);
+  const Eigen::Vector2d expected = Project(X_FC, camera, {0.9, 0.35, spec_.ball_radius});
+  EXPECT_LT((sum / weight - expected).norm(), 1.0);
+  ClassImage classes_plain, classes_supersampled;  // class images are never averaged
+  renderer_.RenderClasses(X_FC, camera, &classes_plain);
+  supersampled.RenderClasses(X_FC, camera, &classes_supersampled);
+  EXPECT_EQ(classes_plain.pixels, classes_supersampled.pixels);
+}
+
 TEST(LookAt, GivesTheOpticalFrameRightIsXDownIsYForwardIsZ) {
   const Eigen::Isometry3d X_FC = LookAt({0, 0, 1}, {2, 0, 1});
   EXPECT_TRUE(X_FC.linear().col(2).isApprox(Eigen::Vector3d(1, 0, 0)));   // forward
