@@ -1,5 +1,6 @@
 #include "platform/process_group.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,13 +22,22 @@ ProcessGroup::~ProcessGroup() {
   }
 }
 
-void ProcessGroup::Spawn(const std::string& name, const std::vector<std::string>& argv) {
+void ProcessGroup::Spawn(const std::string& name, const std::vector<std::string>& argv,
+                         const std::string& log_file) {
   std::vector<char*> args;
   for (const auto& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
   args.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw LockstepError("cannot fork for " + name);
   if (pid == 0) {
+    if (!log_file.empty()) {
+      const int fd = open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
+    }
     execv(args[0], args.data());
     std::fprintf(stderr, "cannot run %s\n", args[0]);
     _exit(127);

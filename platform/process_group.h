@@ -18,8 +18,10 @@ class ProcessGroup {
   ProcessGroup(const ProcessGroup&) = delete;
   ProcessGroup& operator=(const ProcessGroup&) = delete;
 
-  /// Starts argv[0] with argv; `name` is how errors call it. Throws LockstepError on failure.
-  void Spawn(const std::string& name, const std::vector<std::string>& argv);
+  /// Starts argv[0] with argv; `name` is how errors call it. With `log_file`,
+  /// the child's stdout and stderr go there instead of this process's.
+  /// Throws LockstepError on failure.
+  void Spawn(const std::string& name, const std::vector<std::string>& argv, const std::string& log_file = "");
   /// Throws LockstepError naming the first child that has exited; with
   /// `allow_clean_exit` a child that exited with status 0 is fine.
   void Check(bool allow_clean_exit = false);

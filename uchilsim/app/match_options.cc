@@ -36,6 +36,7 @@ Usage: uchile-match [options]
   --help              this text
 
 Prints progress (simulated time, score, speed against real time) and the result.
+Each robot process logs to DIR/logs/<robot>_<process>.log.
 Writes DIR/result.json (deterministic: same seed, same file) and DIR/match.lcm (an
 LCM log of every message, stamped with simulated time, camera images only with
 --log-camera; lcm-logplayer reads it; same seed, same file).

@@ -215,6 +215,7 @@ struct Simulator::Impl {
                                             params.overview_height_px, 1.0 / (params.overview_period_ticks * kPeriod));
     }
     if (o.camera_dump_every > 0) fs::create_directories(fs::path(o.output_dir) / "frames");
+    fs::create_directories(fs::path(o.output_dir) / "logs");
     for (const SimRobot& robot : robots) {
       for (const char* process : {"perceptual", "engine"}) {
         process_names.push_back({robot.name, process});
@@ -222,7 +223,8 @@ struct Simulator::Impl {
                                          "--lcm-url", o.lcm_url, "--config", (fs::path(o.root) / "config").string(),
                                          "--models", (fs::path(o.root) / "models").string()};
         if (!o.scenario.empty()) argv.insert(argv.end(), {"--scenario", o.scenario});
-        processes.Spawn(robot.name + "/" + process, argv);
+        processes.Spawn(robot.name + "/" + process, argv,
+                        (fs::path(o.output_dir) / "logs" / (robot.name + "_" + process + ".log")).string());
       }
     }
   }
