@@ -70,6 +70,11 @@ struct SimRobot {
   Inbox<uchile_msgs::joint_command_t>* commands = nullptr;
   int64_t frames = 0;
   bool on_field = true;
+  // This tick's sensor messages, made before any is sent (a send wakes every
+  // process on the bus, which would compete with the rendering for the cores).
+  uchile_msgs::joint_state_t state{};
+  uchile_msgs::camera_frame_t frame{};
+  bool frame_due = false;
 };
 
 std::string JsonString(const std::string& text) {
@@ -276,8 +281,9 @@ struct Simulator::Impl {
     result->score_red = out->state.score[static_cast<std::size_t>(TeamIndex(Team::kRed))];
   }
 
-  void PublishSensors(int64_t tick, int64_t utime, std::size_t index, SimRobot& robot,
-                      uchile_msgs::joint_state_t* state, uchile_msgs::camera_frame_t* frame, RgbImage* rgb) {
+  void Sense(int64_t tick, int64_t utime, std::size_t index, SimRobot& robot, RgbImage* rgb) {
+    uchile_msgs::joint_state_t* state = &robot.state;
+    uchile_msgs::camera_frame_t* frame = &robot.frame;
     RobotSensors sensors;
     physics->ReadRobot(robot.physics, &sensors);
     state->utime = utime;
@@ -300,12 +306,10 @@ struct Simulator::Impl {
     }
     state->num_ranges = static_cast<int8_t>(robot_model.ranges.size());
     state->range.assign(robot_model.ranges.size(), std::numeric_limits<float>::quiet_NaN());  // not simulated yet
-    bus->Publish(robot.channels.joint_state, *state);
-    clock->List(robot.name, robot.channels.joint_state);
-    clock->Serve({robot.name, "engine"});
 
     // Cameras are staggered over the camera period so each tick renders about the same.
-    if ((tick + static_cast<int64_t>(index)) % params.camera_period_ticks != 0) return;
+    robot.frame_due = (tick + static_cast<int64_t>(index)) % params.camera_period_ticks == 0;
+    if (!robot.frame_due) return;
     const auto& X_WL = physics->LinkPoses(robot.physics);
     renderer->SetVisible(robot.body, false);  // a robot does not see its own head from inside
     renderer->RenderCamera(X_WL[camera_link], robot_model.camera, rgb);
@@ -324,7 +328,14 @@ struct Simulator::Impl {
     const Eigen::Matrix3d R = sensors.X_WB.linear();
     frame->body_roll = static_cast<float>(std::atan2(R(2, 1), R(2, 2)));
     frame->body_pitch = static_cast<float>(std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))));
-    bus->Publish(robot.channels.camera, *frame);
+  }
+
+  void PublishSensors(const SimRobot& robot) {
+    bus->Publish(robot.channels.joint_state, robot.state);
+    clock->List(robot.name, robot.channels.joint_state);
+    clock->Serve({robot.name, "engine"});
+    if (!robot.frame_due) return;
+    bus->Publish(robot.channels.camera, robot.frame);
     clock->List(robot.name, robot.channels.camera);
     clock->Serve({robot.name, "perceptual"});
   }
@@ -383,8 +394,6 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
 
   MatchResult result;
   GameController::Output judged;
-  uchile_msgs::joint_state_t state{};
-  uchile_msgs::camera_frame_t frame{};
   uchile_msgs::game_state_t game_state{};
   uchile_msgs::ground_truth_t truth{};
   RgbImage rgb, overview;
@@ -404,7 +413,8 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
     s.Judge(utime, &judged, &result);
     s.renderer->SetLinkPoses(ball_body, {ball_pose()});
     for (const SimRobot& robot : s.robots) s.renderer->SetLinkPoses(robot.body, s.physics->LinkPoses(robot.physics));
-    for (std::size_t i = 0; i < s.robots.size(); ++i) s.PublishSensors(tick, utime, i, s.robots[i], &state, &frame, &rgb);
+    for (std::size_t i = 0; i < s.robots.size(); ++i) s.Sense(tick, utime, i, s.robots[i], &rgb);
+    for (const SimRobot& robot : s.robots) s.PublishSensors(robot);
     if (tick % s.params.game_state_period_ticks == 0 || !judged.events.empty()) {
       GameStateToMessage(judged.state, utime, &game_state);
       s.bus->Publish(std::string(platform::kGameStateChannel), game_state);

@@ -199,12 +199,16 @@ struct Renderer::Impl {
     GLuint triangles = 0;  // GL_TRIANGLES with normals
     GLuint box_edges = 0;  // the 12 edges of its bounding box in G
     long triangle_count = 0;
+    Eigen::Vector3d min_G = Eigen::Vector3d::Zero(), max_G = Eigen::Vector3d::Zero();  // its bounding box
   };
   // The display lists of one link: visuals grouped into closed primitives
   // (back faces culled in solid passes) and meshes (never culled: the AIBO
   // meshes are not watertight), each in lit colours and in class colours.
   struct LinkLists {
     GLuint solid_closed = 0, solid_open = 0, class_closed = 0, class_open = 0, boxes = 0;
+    // A sphere around all of the link's visuals, to skip links outside the view.
+    Eigen::Vector3d center_L = Eigen::Vector3d::Zero();
+    double radius = -1;  // negative: nothing to draw
   };
   struct Body {
     std::string name;
@@ -305,6 +309,8 @@ struct Renderer::Impl {
       case Geometry::Type::kMesh: soup = LoadMesh(g.mesh_file, g.mesh_scale); break;
     }
     GeometryLists out;
+    out.min_G = soup.min;
+    out.max_G = soup.max;
     out.triangle_count = static_cast<long>(soup.size());
     triangles += out.triangle_count;
     out.triangles = NewList();
@@ -356,6 +362,34 @@ struct Renderer::Impl {
     return list;
   }
 
+  // The bounding sphere of a link's visuals: around the centre of their boxes' centres.
+  void BoundVisuals(const std::vector<const Visual*>& visuals, LinkLists* link) {
+    if (visuals.empty()) return;
+    std::vector<std::pair<Eigen::Vector3d, double>> spheres;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const Visual* v : visuals) {
+      const GeometryLists& g = geometries.at(GeometryKey(v->geometry));
+      spheres.emplace_back(v->X_LG * ((g.min_G + g.max_G) / 2), (g.max_G - g.min_G).norm() / 2);
+      sum += spheres.back().first;
+    }
+    link->center_L = sum / static_cast<double>(spheres.size());
+    link->radius = 0;
+    for (const auto& [center, radius] : spheres) {
+      link->radius = std::max(link->radius, (center - link->center_L).norm() + radius);
+    }
+  }
+
+  // False when the sphere (centre p_C in the camera frame) lies wholly outside
+  // the view frustum: the link need not be drawn at all (llvmpipe would clip
+  // every one of its triangles, at a cost).
+  static bool MayBeVisible(const Eigen::Vector3d& p_C, double radius, double tan_h, double tan_v, double near) {
+    if (p_C.z() + radius < near) return false;
+    const double kh = 1 / std::sqrt(1 + tan_h * tan_h), kv = 1 / std::sqrt(1 + tan_v * tan_v);
+    if ((std::abs(p_C.x()) - tan_h * p_C.z()) * kh > radius) return false;
+    if ((std::abs(p_C.y()) - tan_v * p_C.z()) * kv > radius) return false;
+    return true;
+  }
+
   BodyId AddBody(const Description& description, const std::string& instance_name,
                  const std::optional<Eigen::Vector4d>& tint) {
     for (const Body& body : bodies) {
@@ -388,6 +422,7 @@ struct Renderer::Impl {
         all.push_back(&v);
       }
       LinkLists link;
+      BoundVisuals(all, &link);
       link.solid_closed = LinkList(closed, lit, false);
       link.solid_open = LinkList(open, lit, false);
       link.class_closed = LinkList(closed, flat, false);
@@ -450,11 +485,17 @@ struct Renderer::Impl {
     }
     glPolygonMode(GL_FRONT_AND_BACK, pass == Pass::kWireframe ? GL_LINE : pass == Pass::kPoints ? GL_POINT : GL_FILL);
     const bool cull = pass == Pass::kLit || pass == Pass::kClasses;
+    const Eigen::Isometry3d X_CF = X_FC.inverse();
+    const double tan_h = std::tan(camera.horizontal_fov / 2), tan_v = std::tan(camera.vertical_fov / 2);
 
     for (const Body& body : bodies) {
       if (!body.visible) continue;
       for (std::size_t l = 0; l < body.links.size(); ++l) {
         const LinkLists& link = body.links[l];
+        if (link.radius < 0 ||
+            !MayBeVisible(X_CF * (body.X_FL[l] * link.center_L), link.radius, tan_h, tan_v, n)) {
+          continue;
+        }
         Eigen::Matrix4d X_FL = body.X_FL[l].matrix();
         glPushMatrix();
         glMultMatrixd(Data(X_FL));
