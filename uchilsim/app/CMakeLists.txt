@@ -13,3 +13,5 @@ target_link_libraries(uchile_sim_app
 add_executable(uchile-match match_main.cc)
 target_link_libraries(uchile-match PRIVATE uchile_sim_app uchile_warnings)
 set_target_properties(uchile-match PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+uchile_add_benchmark(match_benchmark SOURCES match_benchmark.cc LABELS sim LIBS uchile_sim_app NETNS)
