@@ -17,6 +17,13 @@ contact:                  # every contact; ERP/CFM come from these and the step:
   max_correcting_velocity: 0.2  # [m/s] fastest separation ODE uses to undo penetration
   surface_layer: 0.0005   # [m] penetration allowed before it is corrected
   max_contacts_per_pair: 4  # contact points per touching pair of geometries, 1..16
+  # Friction anchors of standing paws: QuickStep leaves a small tangential
+  # velocity in sticking contacts, so a standing robot would creep (~0.2 mm/s).
+  # The paw point that touched down is remembered; this fraction (0..1, 0 = off)
+  # of its tangential drift is corrected per step, within the friction cone.
+  anchor_erp: 0.1
+  anchor_max_velocity: 0.01      # [m/s] fastest anchor correction
+  anchor_release_distance: 0.002 # [m] drift beyond which the paw is sliding: re-anchor there
 
 friction:                 # Coulomb coefficients mu (dimensionless, >= 0), friction pyramid
   paw_carpet: 1.0         # paw spheres on the carpet (ASSUMED; the report adapts these by learning)
@@ -27,14 +34,16 @@ friction:                 # Coulomb coefficients mu (dimensionless, >= 0), frict
   ball_obstacle: 0.3      # ball against goals and beacons (ASSUMED)
   robot_obstacle: 0.3     # robot against goals and beacons (ASSUMED)
 
-ball:                     # radius from the ball description (4.2 cm)
-  mass: 0.03              # [kg] ASSUMED: the 2005 ball mass was not found
-  inertia_factor: 0.6666666666666666  # I = f m r^2: 0.4 solid sphere, 2/3 thin shell (hollow plastic ball)
+ball:                     # radius, mass and inertia from the ball description (field_2005.yaml:
+                          # r 4.2 cm, 0.05 kg ASSUMED, uniform solid sphere as the report models bodies)
+  mass: 0                 # [kg] > 0 overrides the description's mass
+  inertia_factor: 0       # f in I = f m r^2 (0.4 solid, 2/3 thin shell); > 0 overrides the description's
   # Rolling resistance c_rr (dimensionless, ASSUMED): while the ball rolls on the
   # carpet without slipping, a force c_rr m g at its centre opposes its horizontal
-  # velocity (while it slips, sliding friction acts instead). It then decelerates at a = c_rr g / (1 + f), so a ball rolling at v
-  # stops after d = (1 + f) v^2 / (2 c_rr g): 1.70 m from 1 m/s with these values
-  # (a solid sphere, f = 0.4: d = 0.7 v^2 / (c_rr g)).
+  # velocity (while it slips, sliding friction acts instead). Rolling, it then
+  # decelerates at a = c_rr g / (1 + f), so a ball rolling at v stops after
+  # d = (1 + f) v^2 / (2 c_rr g): for the solid sphere (f = 0.4) d = 0.7 v^2 / (c_rr g),
+  # 1.43 m from 1 m/s with c_rr = 0.05.
   rolling_resistance: 0.05
   restitution_obstacle: 0.6   # coefficient of restitution against goals and beacons, 0..1 (ASSUMED)
   restitution_robot: 0.4      # against robots (ASSUMED)

@@ -66,6 +66,9 @@ void ReadParams(ParamReader& reader, PhysicsParams* params) {
     contact.Read("max_correcting_velocity", &params->contact.max_correcting_velocity);
     contact.Read("surface_layer", &params->contact.surface_layer);
     contact.Read("max_contacts_per_pair", &params->contact.max_contacts_per_pair);
+    contact.Read("anchor_erp", &params->contact.anchor_erp);
+    contact.Read("anchor_max_velocity", &params->contact.anchor_max_velocity);
+    contact.Read("anchor_release_distance", &params->contact.anchor_release_distance);
   }
   if (reader.Has("friction")) {
     ParamReader& friction = reader.Child("friction");
@@ -129,6 +132,12 @@ void ValidatePhysicsParams(const PhysicsParams& p, const std::string& source) {
     Fail(source, "contact.max_contacts_per_pair", "must be in 1..16", p.contact.max_contacts_per_pair);
   }
 
+  if (!(p.contact.anchor_erp >= 0 && p.contact.anchor_erp <= 1)) {
+    Fail(source, "contact.anchor_erp", "must be in [0, 1]", p.contact.anchor_erp);
+  }
+  CheckNonNegative(source, "contact.anchor_max_velocity", p.contact.anchor_max_velocity);
+  CheckPositive(source, "contact.anchor_release_distance", p.contact.anchor_release_distance);
+
   CheckNonNegative(source, "friction.paw_carpet", p.friction.paw_carpet);
   CheckNonNegative(source, "friction.body_carpet", p.friction.body_carpet);
   CheckNonNegative(source, "friction.ball_carpet", p.friction.ball_carpet);
@@ -137,9 +146,10 @@ void ValidatePhysicsParams(const PhysicsParams& p, const std::string& source) {
   CheckNonNegative(source, "friction.ball_obstacle", p.friction.ball_obstacle);
   CheckNonNegative(source, "friction.robot_obstacle", p.friction.robot_obstacle);
 
-  CheckPositive(source, "ball.mass", p.ball.mass);
-  if (!(p.ball.inertia_factor > 0 && p.ball.inertia_factor <= 1)) {
-    Fail(source, "ball.inertia_factor", "must be in (0, 1] (0.4 solid, 2/3 shell)", p.ball.inertia_factor);
+  CheckNonNegative(source, "ball.mass", p.ball.mass);
+  if (!(p.ball.inertia_factor >= 0 && p.ball.inertia_factor <= 1)) {
+    Fail(source, "ball.inertia_factor", "must be in [0, 1] (0.4 solid, 2/3 shell, 0 the description's)",
+         p.ball.inertia_factor);
   }
   CheckNonNegative(source, "ball.rolling_resistance", p.ball.rolling_resistance);
   for (const auto& [key, value] : {std::pair{"ball.restitution_obstacle", p.ball.restitution_obstacle},

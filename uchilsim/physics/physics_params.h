@@ -66,12 +66,15 @@ struct FrictionParams {
   double robot_obstacle = 0.3;  ///< robot against goals and beacons
 };
 
-/// The ball. Its radius comes from its description; everything else from here.
+/// The ball. Its radius, mass and inertia come from its description
+/// (models/field/field_2005.yaml via BuildBallDescription: 0.05 kg, ASSUMED,
+/// uniform solid sphere as the report models every body); mass and
+/// inertia_factor here override them when > 0 (e.g. 2/3 for a thin shell).
 struct BallParams {
-  double mass = 0.03;  ///< [kg] ASSUMED: the 2005 ball mass was not found
-  /// I = inertia_factor * m * r^2 about any diameter: 0.4 solid, 2/3 thin
-  /// shell (the AIBO ball is a hollow plastic shell, so the default is 2/3).
-  double inertia_factor = 2.0 / 3.0;
+  double mass = 0;            ///< [kg]; 0 takes the description's
+  /// I = inertia_factor * m * r^2 about any diameter (0.4 solid sphere, 2/3 thin
+  /// shell); 0 takes the description's.
+  double inertia_factor = 0;
   /// c_rr, dimensionless (ASSUMED, tune against a real ball): while the ball
   /// rolls on the carpet without slipping a force c_rr * m * g opposes its
   /// horizontal velocity, at its centre (a slipping ball has sliding friction). Rolling without slipping, the deceleration is then
@@ -94,6 +97,15 @@ struct ContactParams {
   /// [m] penetration allowed before correction starts (dWorldSetContactSurfaceLayer).
   double surface_layer = 0.0005;
   int max_contacts_per_pair = 4;  ///< contact points kept per touching pair of geometries (1..16)
+  /// Friction anchors of standing paws (0 disables): QuickStep leaves a small
+  /// tangential velocity in sticking contacts, so a standing robot creeps. A
+  /// paw's point that touched the carpet is remembered and this fraction of its
+  /// tangential drift is corrected per step (as contact surface motion, within
+  /// the friction cone).
+  double anchor_erp = 0.1;
+  double anchor_max_velocity = 0.01;  ///< [m/s] fastest anchor correction
+  /// [m] drift beyond which the paw counts as sliding and is re-anchored where it is.
+  double anchor_release_distance = 0.002;
 };
 
 /// How a robot's joints become ODE joints (decision 0004).

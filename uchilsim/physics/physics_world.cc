@@ -222,6 +222,30 @@ void CheckGeometry(const std::string& where, const std::string& link, const Geom
   if (!ok) throw ConfigError(where + "link '" + link + "': collision geometry with a size <= 0");
 }
 
+// Whether geometry `g` posed X_WG is unchanged (a sphere or a coaxial cylinder) or nearly so (a
+// box with a square section about the axis) by rotation about the line p + s axis.
+bool SymmetricAbout(const Geometry& g, const Eigen::Isometry3d& X_WG, const Eigen::Vector3d& p,
+                    const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d r = X_WG.translation() - p;
+  if ((r - r.dot(axis) * axis).norm() > 1e-6) return false;  // centre off the axis
+  const auto parallel = [&](int k) { return std::abs(X_WG.linear().col(k).dot(axis)) > 1 - 1e-9; };
+  switch (g.type) {
+    case Geometry::Type::kSphere:
+      return true;
+    case Geometry::Type::kCylinder:
+      return parallel(2);
+    case Geometry::Type::kBox:
+      for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        if (parallel(k) && std::abs(g.box_size[a] - g.box_size[b]) < 1e-9) return true;
+      }
+      return false;
+    case Geometry::Type::kMesh:
+      return false;
+  }
+  return false;
+}
+
 // Joint group of a robot joint, for its servo parameters.
 const ServoGroupParams& GroupOf(const ServoParams& servos, Joint joint) {
   switch (joint) {
@@ -331,6 +355,13 @@ struct PhysicsWorld::Impl {
     bool commanded = false;  // SetJointTargets called since the last pose reset
     std::array<bool, kNumLegs> paw_contact{};
     std::array<bool, kNumLegs> paw_contact_step{};
+    struct PawAnchor {
+      bool active = false;
+      bool touched = false;  // in contact with the carpet this step
+      Eigen::Vector3d p_W = Eigen::Vector3d::Zero();     // where the paw point touched down
+      Eigen::Vector3d p_Body = Eigen::Vector3d::Zero();  // that paw point in its body
+    };
+    std::array<PawAnchor, kNumLegs> anchors{};
     Eigen::Vector3d v_start = Eigen::Vector3d::Zero();
     Eigen::Vector3d acceleration_B = Eigen::Vector3d::Zero();
     std::vector<Eigen::Isometry3d> link_poses;  // LinkPoses output
@@ -352,6 +383,14 @@ struct PhysicsWorld::Impl {
 
   dBodyID ball = nullptr;
   double ball_radius = 0;
+  double ball_description_mass = 0;            // [kg] from the ball's description
+  double ball_description_inertia_factor = 0;  // I / (m r^2) from it
+
+  // PhysicsParams::ball overrides the description where it is > 0.
+  double BallMass() const { return params.ball.mass > 0 ? params.ball.mass : ball_description_mass; }
+  double BallInertiaFactor() const {
+    return params.ball.inertia_factor > 0 ? params.ball.inertia_factor : ball_description_inertia_factor;
+  }
   bool ball_on_carpet = false;
   Eigen::Vector3d p_WBallContact = Eigen::Vector3d::Zero();  // on the carpet, this step
 
@@ -419,8 +458,8 @@ void PhysicsWorld::Impl::ApplyWorldParams() {
 
 void PhysicsWorld::Impl::ApplyBallMass() {
   if (!ball) return;
-  const double m = params.ball.mass;
-  const double inertia = params.ball.inertia_factor * m * ball_radius * ball_radius;
+  const double m = BallMass();
+  const double inertia = BallInertiaFactor() * m * ball_radius * ball_radius;
   dMass mass;
   dMassSetParameters(&mass, m, 0, 0, 0, inertia, inertia, inertia, 0, 0, 0);
   dBodySetMass(ball, &mass);
@@ -495,6 +534,7 @@ void PhysicsWorld::Impl::SetRobotPose(Robot& robot, const Eigen::Isometry3d& X_W
   robot.v_start.setZero();
   robot.acceleration_B = X_WB.linear().transpose() * -params.gravity;
   robot.paw_contact = {};
+  robot.anchors = {};
 }
 
 void PhysicsWorld::Impl::ReadJoint(const Servo& s, double* q, double* v) const {
@@ -533,11 +573,19 @@ void PhysicsWorld::Impl::UpdateServo(Servo& s, double h) {
     }
     const double gain = h * s.kp + s.kd;  // [N m s/rad]
     velocity = (s.kp * error + s.ki * s.integral) / gain;
-    if (std::abs(velocity) > s.max_speed) {
-      // Saturated: a stiff velocity servo at the speed limit (still torque limited).
-      velocity = std::copysign(s.max_speed, velocity);
-    } else {
-      cfm = 1.0 / gain;
+    cfm = 1.0 / gain;
+    // Saturation: the motor at full voltage gives at most the torque of its
+    // torque-speed line, D (+-v_max - qdot) with D = torque limit / speed limit
+    // (stall torque at rest, none at the speed limit). Where the PD torque at
+    // the present speed asks for more, the row becomes that line; the two lines
+    // cross at the switch, so the torque stays continuous.
+    const double motor_damping = s.max_torque / s.max_speed;  // [N m s/rad]
+    const double pd_torque = gain * (velocity - v);
+    const double limit_velocity = std::copysign(s.max_speed, pd_torque);
+    const double available_torque = motor_damping * (limit_velocity - v);
+    if (std::abs(pd_torque) > std::abs(available_torque) || pd_torque * available_torque < 0) {
+      velocity = limit_velocity;
+      cfm = 1.0 / motor_damping;
     }
     fmax = s.max_torque;
   } else {
@@ -637,11 +685,40 @@ void PhysicsWorld::Impl::Collide(dGeomID o1, dGeomID o2) {
   } else {
     mu = f.robot_robot;
   }
+  // b (always moving) first, so that body 1 of the contact joints is never
+  // static: the normal then pushes body 1 out and friction rows measure body 1.
+  const dGeomID first = o2, second = o1;
   const int max_contacts = std::min(params.contact.max_contacts_per_pair, kMaxContacts);
-  const int n = dCollide(o1, o2, max_contacts, &contacts[0].geom, sizeof(dContact));
+  const int n = dCollide(first, second, max_contacts, &contacts[0].geom, sizeof(dContact));
   if (n <= 0) return;
-  const dBodyID body1 = dGeomGetBody(o1);
-  const dBodyID body2 = dGeomGetBody(o2);
+  const dBodyID body1 = dGeomGetBody(first);
+  const dBodyID body2 = dGeomGetBody(second);
+  // A standing paw: correct the tangential drift of the paw point that touched down.
+  Eigen::Vector3d anchor_velocity = Eigen::Vector3d::Zero();
+  const bool paw_on_carpet = a->owner == kStaticOwner && a->surface == Surface::kCarpet &&
+                             b->surface == Surface::kPaw;
+  if (paw_on_carpet && params.contact.anchor_erp > 0) {
+    Robot::PawAnchor& anchor = robots[b->owner].anchors[b->leg];
+    const Eigen::Isometry3d X_WBody = BodyPose(body1);
+    const Eigen::Vector3d p_contact = ToEigen(contacts[0].geom.pos);
+    const Eigen::Vector3d normal = ToEigen(contacts[0].geom.normal);
+    anchor.touched = true;
+    Eigen::Vector3d drift = Eigen::Vector3d::Zero();
+    if (anchor.active) {
+      drift = X_WBody * anchor.p_Body - anchor.p_W;
+      drift -= drift.dot(normal) * normal;
+    }
+    if (!anchor.active || drift.norm() > params.contact.anchor_release_distance) {
+      anchor.active = true;
+      anchor.p_W = p_contact;
+      anchor.p_Body = X_WBody.inverse() * p_contact;
+    } else {
+      anchor_velocity = -params.contact.anchor_erp / params.step_size * drift;
+      const double speed = anchor_velocity.norm();
+      if (speed > params.contact.anchor_max_velocity) anchor_velocity *= params.contact.anchor_max_velocity / speed;
+    }
+  }
+  const double anchor_speed = anchor_velocity.norm();
   for (int i = 0; i < n; ++i) {
     dSurfaceParameters& s = contacts[i].surface;
     s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
@@ -652,6 +729,20 @@ void PhysicsWorld::Impl::Collide(dGeomID o1, dGeomID o2) {
       s.mode |= dContactBounce;
       s.bounce = bounce;
       s.bounce_vel = bp.bounce_min_velocity;
+    }
+    if (anchor_speed > 0) {
+      // Friction direction 1 along the correction: body 1's contact point is driven at it.
+      const Eigen::Vector3d normal = ToEigen(contacts[i].geom.normal);
+      Eigen::Vector3d t1 = anchor_velocity - anchor_velocity.dot(normal) * normal;
+      if (t1.norm() > 1e-12) {
+        const double along = t1.norm();
+        t1 /= along;
+        s.mode |= dContactFDir1 | dContactMotion1;
+        s.motion1 = along;
+        contacts[i].fdir1[0] = t1.x();
+        contacts[i].fdir1[1] = t1.y();
+        contacts[i].fdir1[2] = t1.z();
+      }
     }
     const dJointID joint = dJointCreateContact(world, contact_group, &contacts[i]);
     dJointAttach(joint, body1, body2);
@@ -678,9 +769,15 @@ void PhysicsWorld::Impl::StepOnce() {
   }
   contact_count = 0;
   ball_on_carpet = false;
+  for (Robot& robot : robots) {
+    for (Robot::PawAnchor& anchor : robot.anchors) anchor.touched = false;
+  }
   dSpaceCollide(dynamic_space, this, &Impl::NearCallback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space), reinterpret_cast<dGeomID>(static_space), this,
                  &Impl::NearCallback);
+  for (Robot& robot : robots) {  // a paw that lifted off lets go of its anchor
+    for (Robot::PawAnchor& anchor : robot.anchors) anchor.active = anchor.active && anchor.touched;
+  }
 
   // Ball rolling resistance, while it rolls on the carpet without slipping
   // (sliding friction does the rest): c_rr m g against the horizontal velocity.
@@ -695,7 +792,7 @@ void PhysicsWorld::Impl::StepOnce() {
     const Eigen::Vector3d slip = v + w.cross(p_WBallContact - ToEigen(dBodyGetPosition(ball))) -
                                  (v.dot(up)) * up;
     const double speed = v_horizontal.norm();
-    const double deceleration = params.ball.rolling_resistance * g / (1 + params.ball.inertia_factor);
+    const double deceleration = params.ball.rolling_resistance * g / (1 + BallInertiaFactor());
     if (slip.norm() <= kRollingSlip) {
       if (speed <= deceleration * h) {
         const Eigen::Vector3d v_vertical = v.dot(up) * up;
@@ -704,7 +801,7 @@ void PhysicsWorld::Impl::StepOnce() {
         dBodySetAngularVel(ball, w_vertical.x(), w_vertical.y(), w_vertical.z());
       } else {
         const Eigen::Vector3d force =
-            -params.ball.rolling_resistance * params.ball.mass * g / speed * v_horizontal;
+            -params.ball.rolling_resistance * BallMass() * g / speed * v_horizontal;
         dBodyAddForce(ball, force.x(), force.y(), force.z());
       }
     }
@@ -771,8 +868,9 @@ void PhysicsWorld::AddStatic(const Description& field, const Eigen::Isometry3d& 
       dGeomSetRotation(geom, R);
       GeomInfo& info = impl_->geom_info.emplace_back();
       info.owner = kStaticOwner;
-      const bool carpet = NameHas(link.name, {"carpet", "ground", "floor", "line", "field"}) ||
-                          NameHas(collision.name, {"carpet", "ground", "floor", "line", "field"});
+      // The collision's name says what it is (the 2005 field is one link); unnamed, the link's.
+      const std::string& name = collision.name.empty() ? link.name : collision.name;
+      const bool carpet = NameHas(name, {"carpet", "ground", "floor", "line"});
       info.surface = carpet ? Surface::kCarpet : Surface::kObstacle;
       dGeomSetData(geom, &info);
     }
@@ -794,7 +892,18 @@ void PhysicsWorld::AddBall(const Description& ball, const Eigen::Vector3d& p_WBa
     throw ConfigError(where + "the ball's root link '" + ball.links[tree.root].name +
                       "' needs a sphere collision with a radius > 0");
   }
+  const Inertial& inertial = ball.links[tree.root].inertial;
+  if (!(impl_->params.ball.mass > 0) && !(inertial.mass > 0)) {
+    throw ConfigError(where + "the ball has no mass: give its root link one, or physics ball.mass");
+  }
   impl_->ball_radius = radius;
+  impl_->ball_description_mass = inertial.mass;
+  impl_->ball_description_inertia_factor =
+      inertial.mass > 0 ? inertial.I_Cm.trace() / 3 / (inertial.mass * radius * radius) : 0.4;
+  if (!(impl_->params.ball.inertia_factor > 0) &&
+      !(impl_->ball_description_inertia_factor > 0 && impl_->ball_description_inertia_factor <= 1)) {
+    throw ConfigError(where + "the ball's inertia must be in (0, m r^2]: give it one, or physics ball.inertia_factor");
+  }
   impl_->ball = dBodyCreate(impl_->world);
   impl_->ApplyBallMass();
   const dGeomID geom = dCreateSphere(impl_->dynamic_space, radius);
@@ -959,11 +1068,20 @@ int PhysicsWorld::AddRobot(const Description& description, const std::string& na
 
   // Geometries, in the robot's own space (never collided with itself).
   for (std::size_t i = 0; i < num_links; ++i) {
-    // A merged link's geometries ride on the inner body (exact for shapes round its first axis).
-    const int g = kinematic[i] ? group[tree.joint_parent[tree.parent_joint[i]]] : group[i];
-    const Eigen::Isometry3d X_WBody = X_WL0[robot.body_first_link[g]] * Eigen::Translation3d(robot.body_centre[g]);
     for (std::size_t c = 0; c < d.links[i].collisions.size(); ++c) {
       const Collision& collision = d.links[i].collisions[c];
+      int g = group[i];
+      if (kinematic[i]) {
+        // A merged link turns with the inner body about axis 1 and with the outer one about
+        // axis 2: its geometry rides on the inner body when symmetric about axis 1 (a J1 rotor
+        // disc), else on the outer one (a neck strut).
+        const int ja = tree.parent_joint[i];
+        const Eigen::Vector3d a1 = X_WL0[i].linear() * d.joints[ja].axis;
+        const bool inner = SymmetricAbout(collision.geometry, X_WL0[i] * collision.X_LG, universal_anchor[ja], a1);
+        g = inner ? group[tree.joint_parent[ja]] : group[tree.joint_child[tree.child_joints[i][0]]];
+      }
+      const Eigen::Isometry3d X_WBody =
+          X_WL0[robot.body_first_link[g]] * Eigen::Translation3d(robot.body_centre[g]);
       const dGeomID geom = CreateGeom(robot.space, collision.geometry);
       if (!geom) continue;
       dGeomSetBody(geom, robot.bodies[g]);

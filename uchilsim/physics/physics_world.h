@@ -22,11 +22,16 @@
 //   not by ODE stops (at a stop ODE turns the motor into an explicit torque).
 // - Servo: an implicit PID on ODE's joint motor row. With kp > 0, each step
 //   the motor gets FMax = torque limit, CFM = 1/(h kp + kd) and
-//   Vel = clamp((kp e + ki I) / (h kp + kd), -v_max, v_max), with e = q_ref - q
-//   and I the clamped integral of e. Unclamped this is exactly the backward
-//   Euler PD law tau = kp (q_ref - q_next) - kd qdot_next + ki I, solved inside
-//   the LCP, so it is stable at 2 ms for any link mass; clamped it tracks the
-//   speed limit. kp = 0 leaves the joint limp (as joint_command_t says).
+//   Vel = (kp e + ki I) / (h kp + kd), with e = q_ref - q and I the clamped
+//   integral of e. This is exactly the backward Euler PD law
+//   tau = kp (q_ref - q_next) - kd qdot_next + ki I, solved inside
+//   the LCP, so it is stable at 2 ms for any link mass. Where that PD torque
+//   (at the present speed) exceeds what the motor gives at full voltage, the
+//   servo is a DC motor on its torque-speed line: Vel = +-v_max,
+//   CFM = v_max / tau_max, i.e. tau = (tau_max / v_max)(+-v_max - qdot), stall
+//   torque at rest, nothing at the speed limit, braking above it. The two laws
+//   meet at the switch, so the torque is continuous. kp = 0 leaves the joint
+//   limp (as joint_command_t says).
 // - Contacts: Coulomb friction (pyramid, dContactApprox1) with mu per pair of
 //   surfaces; the ball bounces with its restitution; softness from the contact
 //   stiffness and damping. No self-collision inside a robot; robots collide with

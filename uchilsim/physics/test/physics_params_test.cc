@@ -94,7 +94,7 @@ TEST(PhysicsParams, NegativeFrictionIsAConfigErrorNamingFileAndKey) {
 
 TEST(PhysicsParams, OtherBadValuesNameTheirKeys) {
   EXPECT_TRUE(Contains(ErrorOf("gravity: [0, -9.81]\n"), "physics.yaml: gravity"));
-  EXPECT_TRUE(Contains(ErrorOf("ball: {mass: 0}\n"), "ball.mass"));
+  EXPECT_TRUE(Contains(ErrorOf("ball: {mass: -1}\n"), "ball.mass"));
   EXPECT_TRUE(Contains(ErrorOf("ball: {restitution_robot: 1.5}\n"), "ball.restitution_robot"));
   EXPECT_TRUE(Contains(ErrorOf("servos: {tail: {d_gain: -1}}\n"), "servos.tail.d_gain"));
   EXPECT_TRUE(Contains(ErrorOf("contact: {max_contacts_per_pair: 40}\n"), "contact.max_contacts_per_pair"));

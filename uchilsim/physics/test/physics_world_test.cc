@@ -22,8 +22,10 @@ using test::TwoLinkArm;
 
 constexpr double kBallRadius = 0.042;
 
+// d = (1 + f) v^2 / (2 c_rr g); f = 0.4 (TestBall, a uniform sphere) unless the params override it.
 double PredictedStoppingDistance(const PhysicsParams& p, double v) {
-  return (1 + p.ball.inertia_factor) * v * v / (2 * p.ball.rolling_resistance * p.gravity.norm());
+  const double f = p.ball.inertia_factor > 0 ? p.ball.inertia_factor : 0.4;
+  return (1 + f) * v * v / (2 * p.ball.rolling_resistance * p.gravity.norm());
 }
 
 // (a) A ball launched rolling at 1 m/s stops where the rolling model says.
@@ -60,8 +62,8 @@ TEST_P(BallRolling, BallLaunchedAtOneMetrePerSecondStopsWithinTenPercentOfThePre
 }
 
 INSTANTIATE_TEST_SUITE_P(InertiaAndResistance, BallRolling,
-                         ::testing::Values(std::pair{2.0 / 3.0, 0.05},  // the defaults: thin shell
-                                           std::pair{0.4, 0.05},       // solid sphere: 0.7 v^2/(c_rr g)
+                         ::testing::Values(std::pair{0.0, 0.05},       // the defaults: the description's
+                                           std::pair{2.0 / 3.0, 0.05},  // a thin shell
                                            std::pair{0.4, 0.2}));
 
 // The x velocity of the ball just before and just after it first reverses.
@@ -481,7 +483,8 @@ TEST(SetParams, RollingResistanceFrictionAndHoldGainsChangeWhileRunning) {
   params.friction.ball_carpet = 0.6;
   world.SetParams(params);
   world.Advance(0.5);
-  EXPECT_GT(world.ReadBall().p_WBall.x(), 0.1);
+  // Friction turns the spin into rolling at v = f w r / (1 + f) = 0.24 m/s (f = 0.4): ~8 cm in 0.5 s.
+  EXPECT_GT(world.ReadBall().p_WBall.x(), 0.05);
 
   // Hold gains of a robot never commanded: p = 0 makes it collapse.
   const int robot = world.AddRobot(TestQuadruped(), "red1", Eigen::Isometry3d::Identity(), test::QuadrupedStand());

@@ -114,12 +114,14 @@ inline Description TestField(const Eigen::Vector2d& post_xy = Eigen::Vector2d(1.
   return d;
 }
 
+/// A uniform solid ball of 50 g (as models/field/field_2005.yaml).
 inline Description TestBall(double radius = 0.042) {
   Description d;
   d.name = "ball";
   d.source = "test_ball (inline)";
   d.root_link = "ball";
-  Link ball = MakeLink("ball", 0.03);
+  Link ball = MakeLink("ball", 0.05);
+  ball.inertial.I_Cm = Eigen::Matrix3d::Identity() * 0.4 * 0.05 * radius * radius;
   AddCollision(&ball, "ball", Sphere(radius));
   d.links = {ball};
   return d;
