@@ -7,7 +7,7 @@ step_size: 0.002          # [s] one ODE step; must be in (0, 0.002]. Advance(0.0
 gravity: [0, 0, -9.81]    # [m/s^2] in the field frame W
 erp: 0.2                  # joint error reduction per step, (0, 1] (dWorldSetERP)
 cfm: 1.0e-6               # joint constraint force mixing, >= 0 (dWorldSetCFM; ODE units)
-solver_iterations: 20     # dWorldQuickStep iterations per step, >= 1
+solver_iterations: 15     # dWorldQuickStep iterations per step, >= 1 (decision 0005: 15 keeps every test, 20 costs 20%)
 solver_sor: 1.3           # QuickStep successive over-relaxation, (0, 2)
 
 contact:                  # every contact; ERP/CFM come from these and the step:
@@ -67,7 +67,7 @@ servos:
   fallback_max_torque: 5.4542  # [N*m] when the URDF has no effort: Webots' placeholder (ASSUMED)
   fallback_max_speed: 5.0      # [rad/s] when the URDF has no velocity (ASSUMED)
 
-joints:                   # how robot joints become ODE joints (docs/decisions/0004-physics-joints.md)
+joints:                   # how robot joints become ODE joints (docs/decisions/0005-physics-joints.md)
   merge_universal: true   # revolute + light link + revolute with axes meeting at right angles -> dUniversalJoint
   universal_max_link_mass: 0.06  # [kg] heaviest intermediate link that may be merged away
   min_body_mass: 0.001    # [kg] floor for the mass of a body (massless links on a revolute joint)

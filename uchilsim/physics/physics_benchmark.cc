@@ -2,11 +2,14 @@
 // second) of the physics alone, on the 2005 field with the ball, for 1 ERS-7
 // and for 8 (4 against 4, at kickoff-like places, the ball between them). The
 // robots step in place (a trot-like joint pattern at the config hold gains) so
-// that paws make and break contact as in a match. Counter `real_time_factor`;
-// the in-run baseline is real time (1.0).
+// that paws make and break contact as in a match. Counter `real_time_factor`
+// (simulated s per wall s; the in-run baseline is real time, 1.0), and
+// `real_time_factor_cpu` (per s of this thread's CPU time), which a machine
+// shared with other jobs disturbs less.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -37,6 +40,12 @@ JointArray<double> Stand() {
   q[Joint::kTailTilt] = 20 * kDeg;
   q[Joint::kMouth] = -5 * kDeg;
   return q;
+}
+
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 struct Match {
@@ -92,15 +101,18 @@ void BM_Physics(benchmark::State& state) {
     match.world->Advance(kFrame);
   }
   int contacts = 0;
+  const double cpu_start = ThreadCpuSeconds();
   for (auto _ : state) {
     Drive(&match, t);
     match.world->Advance(kFrame);
     t += kFrame;
     contacts += match.world->contact_count();
   }
+  const double cpu = ThreadCpuSeconds() - cpu_start;
   const double simulated = static_cast<double>(state.iterations()) * kFrame;
-  // Wall time per iteration is state's real time: real_time_factor = simulated s per wall s.
+  // kIsRate divides by the (real, UseRealTime) time: simulated s per wall s.
   state.counters["real_time_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["real_time_factor_cpu"] = simulated / cpu;
   state.counters["contacts_per_step"] = static_cast<double>(contacts) / static_cast<double>(state.iterations());
   state.counters["robots"] = static_cast<double>(state.range(0));
 }

@@ -37,7 +37,7 @@ struct ServoGroupParams {
   /// ratio squared), added to the driven body about the joint axis (ASSUMED: no
   /// AIBO figure found). Besides being physical it keeps QuickStep converging
   /// on light bodies next to a servo; too much on a very light body (the
-  /// tail) makes it chatter (decision 0004 has the measurements).
+  /// tail) makes it chatter (decision 0005 has the measurements).
   double armature = 3e-5;
 };
 
@@ -108,7 +108,7 @@ struct ContactParams {
   double anchor_release_distance = 0.002;
 };
 
-/// How a robot's joints become ODE joints (decision 0004).
+/// How a robot's joints become ODE joints (decision 0005).
 struct JointModelParams {
   /// Merge a revolute joint, a light intermediate link and the next revolute
   /// joint whose axes intersect at right angles into one dUniversalJoint (the
@@ -130,7 +130,7 @@ struct PhysicsParams {
   double erp = 0.2;
   /// CFM (>= 0, ODE units m/N or rad/(N*m) over the step): joint softness (dWorldSetCFM).
   double cfm = 1e-6;
-  int solver_iterations = 20;   ///< dWorldQuickStep iterations (>= 1)
+  int solver_iterations = 15;   ///< dWorldQuickStep iterations (>= 1)
   double solver_sor = 1.3;      ///< over-relaxation of the QuickStep solver, (0, 2)
   ContactParams contact;
   FrictionParams friction;

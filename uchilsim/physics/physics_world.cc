@@ -21,6 +21,10 @@ namespace {
 constexpr int kStaticOwner = -1;
 constexpr int kBallOwner = -2;
 constexpr int kMaxContacts = 16;  // ContactParams::max_contacts_per_pair upper bound
+// The quadtree of moving things: a 12 m square round the centre spot (the
+// carpet is 6 x 4 m), 5 levels: cells down to 0.75 m, about a robot.
+constexpr dReal kQuadTreeExtent = 12.0;
+constexpr int kQuadTreeDepth = 5;
 // [m/s] contact-point speed below which the ball counts as rolling without slipping.
 constexpr double kRollingSlip = 0.005;
 
@@ -199,7 +203,7 @@ void ForwardKinematics(const Description& d, const Tree& tree, const Eigen::Isom
   }
 }
 
-// Creates one ODE geometry; nullptr for meshes (not collided, decision 0004).
+// Creates one ODE geometry; nullptr for meshes (not collided, decision 0005).
 dGeomID CreateGeom(dSpaceID space, const Geometry& g) {
   switch (g.type) {
     case Geometry::Type::kBox:
@@ -370,7 +374,7 @@ struct PhysicsWorld::Impl {
 
   PhysicsParams params;
   dWorldID world = nullptr;
-  dSpaceID dynamic_space = nullptr;  // hash space: robot sub-spaces and the ball
+  dSpaceID dynamic_space = nullptr;  // quadtree: robot sub-spaces and the ball
   dSpaceID static_space = nullptr;   // the field
   dJointGroupID contact_group = nullptr;
   std::deque<GeomInfo> geom_info;
@@ -419,8 +423,11 @@ struct PhysicsWorld::Impl {
 PhysicsWorld::Impl::Impl(const PhysicsParams& p) : params(p) {
   InitOdeForThisThread();
   world = dWorldCreate();
-  dynamic_space = dHashSpaceCreate(nullptr);
-  dHashSpaceSetLevels(dynamic_space, -4, 3);  // cells 6 cm .. 8 m
+  // A quadtree over the field (anything outside still collides, in the root
+  // block): ODE 0.16's hash space allocates on every collide, the quadtree not.
+  const dVector3 centre = {0, 0, 0, 0};
+  const dVector3 extents = {kQuadTreeExtent, kQuadTreeExtent, kQuadTreeExtent, 0};
+  dynamic_space = dQuadTreeSpaceCreate(nullptr, centre, extents, kQuadTreeDepth);
   static_space = dSimpleSpaceCreate(nullptr);
   contact_group = dJointGroupCreate(0);
   dWorldSetAutoDisableFlag(world, 0);

@@ -9,7 +9,7 @@
 // Provides: joint positions, velocities and servo torques, the accelerometer,
 //           the paw switches, body and ball ground truth, every link's pose.
 //
-// Model (decision docs/decisions/0004-physics-joints.md):
+// Model (decision docs/decisions/0005-physics-joints.md):
 // - Links joined by fixed joints (and revolute joints that are not one of the
 //   18 robot joints of common/joints.h, e.g. ears) are lumped into one ODE
 //   body: masses and inertias combined, collisions attached with offsets.
@@ -168,7 +168,7 @@ class PhysicsWorld {
   const Description& robot_description(int robot) const;
   /// The joints of the robot's description that exist (the others read 0).
   const JointArray<bool>& robot_has_joint(int robot) const;
-  /// Number of ODE bodies and joints of the robot (decision 0004 figures).
+  /// Number of ODE bodies and joints of the robot (decision 0005 figures).
   int robot_body_count(int robot) const;
   int robot_joint_count(int robot) const;
   /// Lowest z of the robot's collision geometries (their bounding boxes) [m].

@@ -382,7 +382,7 @@ double WorstVelocityChatter(const PhysicsParams& params, std::string* joint_name
   return *worst;
 }
 
-// Decision 0004: the universal model (no light bodies between servos) runs
+// Decision 0005: the universal model (no light bodies between servos) runs
 // smoothly where two hinges and a light body chatter, with or without armature.
 TEST(JointModelComparison, UniversalJointsRunSmoothlyWhereHingesWithLightLinksChatter) {
   struct Case {
