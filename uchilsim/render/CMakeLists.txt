@@ -25,16 +25,16 @@ target_link_libraries(uchile_sim_render
 # render-demo: the README pictures (docs/images/overview.png, robot_camera.png).
 add_executable(render-demo render_demo_main.cc)
 target_compile_definitions(render-demo PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
-target_link_libraries(render-demo PRIVATE uchile_sim_render uchile_sim_field uchile_warnings)
+target_link_libraries(render-demo PRIVATE uchile_sim_render uchile_sim_field uchile_sim_model uchile_warnings)
 set_target_properties(render-demo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 uchile_add_test(render_test
   SOURCES test/renderer_test.cc test/camera_model_test.cc test/yuv_test.cc test/image_io_test.cc
   LABELS sim unit
-  LIBS uchile_sim_render uchile_sim_field)
+  LIBS uchile_sim_render uchile_sim_field uchile_sim_model)
 
 uchile_add_benchmark(render_benchmark
   SOURCES render_benchmark.cc
   LABELS sim
-  LIBS uchile_sim_render uchile_sim_field
+  LIBS uchile_sim_render uchile_sim_field uchile_sim_model
   SMOKE_ARGS --benchmark_min_time=0.05)

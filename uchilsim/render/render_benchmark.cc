@@ -1,5 +1,6 @@
-// Renders per second of a 208 x 160 ERS-7 camera frame of the full 2005 field
-// and ball (llvmpipe through OSMesa), beside an in-run baseline: a frame that
+// Renders per second of a 208 x 160 ERS-7 camera frame of the full 2005 field,
+// the ball and 0 or 8 ERS-7 robots (llvmpipe through OSMesa), beside an in-run
+// baseline: a frame that
 // only clears and reads back (the fixed cost of a frame). The simulator needs
 // 250 renders per simulated second (8 robots at 31.25 Hz), so "s_per_250" is
 // the rendering cost of one simulated second.
@@ -12,10 +13,13 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <map>
+#include <memory>
 #include <numbers>
 #include <random>
 
 #include "uchilsim/model/field.h"
+#include "uchilsim/model/load_urdf.h"
 #include "uchilsim/render/camera_model.h"
 #include "uchilsim/render/renderer.h"
 #include "uchilsim/render/yuv.h"
@@ -36,13 +40,31 @@ CameraSpec Ers7Camera() {
 }
 
 struct Scene {
-  explicit Scene(int supersampling) : renderer(Options(supersampling)) {
-    const FieldSpec spec = FieldSpec::Load(std::string(UCHILE_SOURCE_ROOT) + "/models/field/field_2005.yaml");
+  // The field, the ball and `robots` ERS-7s (half red, half blue) at the zero
+  // pose spread over the field.
+  Scene(int supersampling, int robots) : renderer(Options(supersampling)) {
+    const std::string root = UCHILE_SOURCE_ROOT;
+    const FieldSpec spec = FieldSpec::Load(root + "/models/field/field_2005.yaml");
     renderer.AddBody(BuildFieldDescription(spec), "field");
     const BodyId ball = renderer.AddBody(BuildBallDescription(spec), "ball");
-    Eigen::Isometry3d X_FBall = Eigen::Isometry3d::Identity();
-    X_FBall.translation() = Eigen::Vector3d(1.2, 0.3, spec.ball_radius);
-    renderer.SetLinkPoses(ball, {X_FBall});
+    renderer.SetLinkPoses(ball, {At(1.2, 0.3, spec.ball_radius, 0)});
+    if (robots == 0) return;
+    const Description ers7 = LoadUrdf(root + "/models/ers7/ers7.urdf");
+    for (int i = 0; i < robots; ++i) {
+      const bool red = i % 2 == 0;
+      const Eigen::Isometry3d X_FB = At(-2.0 + 4.0 * i / robots, (i % 3 - 1) * 0.9, 0.2, red ? 0 : std::numbers::pi);
+      std::vector<Eigen::Isometry3d> X_FL;
+      for (const Link& link : ers7.links) X_FL.push_back(X_FB * LinkPose(ers7, link.name, JointArray<double>{}));
+      const BodyId id = renderer.AddBody(ers7, (red ? "red" : "blue") + std::to_string(i / 2 + 1),
+                                         red ? Eigen::Vector4d(1, 0.12, 0.12, 1) : Eigen::Vector4d(0.15, 0.3, 1, 1));
+      renderer.SetLinkPoses(id, X_FL);
+    }
+  }
+  static Eigen::Isometry3d At(double x, double y, double z, double yaw) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(x, y, z);
+    X.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    return X;
   }
   static RendererOptions Options(int supersampling) {
     RendererOptions options;
@@ -53,14 +75,18 @@ struct Scene {
   // sky-blue goal and a beacon, panning: most of the field in view.
   static Eigen::Isometry3d CameraPose(int frame) {
     const double yaw = 0.3 * std::sin(frame * 0.05);
-    return LookAt({-1.0, -0.5, 0.22}, {-1.0 + 3 * std::cos(yaw), -0.5 + 3 * std::sin(yaw), 0.0});
+    return LookAt({-2.3, -0.5, 0.22}, {-2.3 + 3 * std::cos(yaw), -0.5 + 3 * std::sin(yaw), 0.0});
   }
   Renderer renderer;
 };
 
-Scene& TheScene(int supersampling = 1) {
-  static Scene plain(1), supersampled(2);
-  return supersampling == 1 ? plain : supersampled;
+// Never destroyed: Mesa's exit handlers, registered when the first context
+// is made, would run before the destructor of a static made earlier.
+Scene& TheScene(int supersampling = 1, int robots = 0) {
+  static auto& scenes = *new std::map<std::pair<int, int>, std::unique_ptr<Scene>>;
+  auto& scene = scenes[{supersampling, robots}];
+  if (!scene) scene = std::make_unique<Scene>(supersampling, robots);
+  return *scene;
 }
 
 // Seconds per clear-only frame (clear and read back 208 x 160), measured now.
@@ -101,9 +127,9 @@ void BM_ClearOnlyFrame(benchmark::State& state) {
 BENCHMARK(BM_ClearOnlyFrame)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The figure the simulator needs: one 208 x 160 RGB frame of the whole field.
-// Argument: supersampling (1 = off, 2 = 2 x 2 samples per pixel).
+// Arguments: supersampling (1 = off, 2 = 2 x 2 samples per pixel), robots on the field.
 void BM_RobotCameraFullField(benchmark::State& state) {
-  Scene& scene = TheScene(static_cast<int>(state.range(0)));
+  Scene& scene = TheScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const CameraSpec camera = Ers7Camera();
   const double baseline = ClearOnlySeconds(TheScene().renderer, camera);
   RgbImage image;
@@ -115,10 +141,16 @@ void BM_RobotCameraFullField(benchmark::State& state) {
   }
   Report(state, start, baseline);
 }
-BENCHMARK(BM_RobotCameraFullField)->ArgName("supersampling")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_RobotCameraFullField)
+    ->ArgNames({"supersampling", "robots"})
+    ->Args({1, 0})
+    ->Args({1, 8})
+    ->Args({2, 8})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 void BM_ClassImageFullField(benchmark::State& state) {
-  Scene& scene = TheScene();
+  Scene& scene = TheScene(1, 8);
   const CameraSpec camera = Ers7Camera();
   const double baseline = ClearOnlySeconds(scene.renderer, camera);
   ClassImage image;
@@ -135,7 +167,7 @@ BENCHMARK(BM_ClassImageFullField)->Unit(benchmark::kMicrosecond)->UseRealTime();
 // What the simulator does per robot frame: render, camera model (defaults: all
 // effects on), YUV.
 void BM_RobotFrameToYuv(benchmark::State& state) {
-  Scene& scene = TheScene();
+  Scene& scene = TheScene(1, 8);
   const CameraSpec camera = Ers7Camera();
   const double baseline = ClearOnlySeconds(scene.renderer, camera);
   CameraModel model{CameraModelParams{}};

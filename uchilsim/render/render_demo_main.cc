@@ -1,7 +1,8 @@
-// render-demo: renders the pictures of the README from the 2005 field and
-// ball: an overview of the whole field (docs/images/overview.png) and an
-// ERS-7 camera frame looking toward the sky-blue goal and a beacon with the
-// ball in view (docs/images/robot_camera.png). Run from the repository root:
+// render-demo: renders the pictures of the README from the 2005 field, the
+// ball and five ERS-7 robots (models/ers7/ers7.urdf) standing in the engine's
+// safe posture: an overview of the whole field (docs/images/overview.png) and
+// the camera frame of robot red1 looking toward the sky-blue goal and a beacon
+// with the ball in view (docs/images/robot_camera.png). Run from the repository root:
 //   build/default/bin/render-demo --out-dir docs/images
 // --help lists the options. Exit status 2 means bad input.
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "common/config.h"
 #include "common/robot_model.h"
 #include "uchilsim/model/field.h"
+#include "uchilsim/model/load_urdf.h"
 #include "uchilsim/render/camera_model.h"
 #include "uchilsim/render/image_io.h"
 #include "uchilsim/render/renderer.h"
@@ -29,9 +31,10 @@ constexpr double kDeg = std::numbers::pi / 180;
 constexpr const char* kUsage = R"(usage: render-demo [options]
 
 Renders the README pictures of UCHILSIM's renderer (OSMesa, llvmpipe) from the
-2005 field and ball:
+2005 field, the ball and five robots (red1, red2, blue1..3) standing in the
+engine's safe posture (config/defaults/safe_posture.yaml):
   <out-dir>/overview.png       the whole field from above one side, 640x480
-  <out-dir>/robot_camera.png   an ERS-7 camera frame (208x160, shown enlarged)
+  <out-dir>/robot_camera.png   red1's camera frame (208x160, shown enlarged)
                                toward the sky-blue goal and a beacon, ball in view
 Regenerate the committed pictures with (from the repository root):
   build/default/bin/render-demo --out-dir docs/images
@@ -42,7 +45,8 @@ options:
                         bounding_boxes, points
   --all-modes           also write overview_<mode>.png for every mode
   --overview-size WxH   overview size in px (default 640x480)
-  --model NAME          robot camera model, ERS-7 (default) or ERS-210
+  --model NAME          robot model, ERS-7 (default) or ERS-210
+  --no-robots           the field and the ball only; red1's camera stays where it was
   --scale N             enlarge robot_camera.png N times, nearest neighbour (default 3)
   --no-camera-model     the robot camera frame as rendered, without blur,
                         vignetting, colour cast and noise
@@ -61,6 +65,7 @@ struct Options {
   bool all_modes = false;
   int overview_width = 640, overview_height = 480;
   std::string model = "ERS-7";
+  bool robots = true;
   int scale = 3;
   bool camera_model = true;
   unsigned long seed = 1;
@@ -109,6 +114,8 @@ Options Parse(int argc, char** argv) {
       o.overview_height = integer(size.substr(x + 1));
     } else if (arg == "--model") {
       o.model = value();
+    } else if (arg == "--no-robots") {
+      o.robots = false;
     } else if (arg == "--scale") {
       o.scale = integer(value());
     } else if (arg == "--no-camera-model") {
@@ -134,6 +141,45 @@ Eigen::Isometry3d Translation(double x, double y, double z) {
   return X;
 }
 
+// The engine's safe posture, read from its defaults file (angles in degrees).
+JointArray<double> SafePosture(const std::filesystem::path& source_root) {
+  ParamReader reader = ParamReader::FromFile(source_root / "config/defaults/safe_posture.yaml");
+  JointArray<double> q;
+  ParamReader& posture = reader.Child("posture_deg");
+  for (const std::string& name : posture.Keys()) {
+    const auto joint = JointFromName(name);
+    if (!joint) throw ConfigError(posture.Where(name) + ": not a joint name");
+    double degrees = 0;
+    posture.Read(name, &degrees);
+    q[*joint] = degrees * kDeg;
+  }
+  return q;
+}
+
+// A robot standing at (x, y) with heading `yaw` in F and joints `q`: the body
+// frame B is lifted until the lowest collision sphere (a paw) touches the carpet.
+struct PlacedRobot {
+  Eigen::Isometry3d X_FB;
+  std::vector<Eigen::Isometry3d> X_FL;  // per link, in Description order
+};
+PlacedRobot Place(const Description& robot, double x, double y, double yaw, const JointArray<double>& q) {
+  std::vector<Eigen::Isometry3d> X_BL;
+  double lowest = 0;
+  for (const Link& link : robot.links) {
+    X_BL.push_back(LinkPose(robot, link.name, q));
+    for (const Collision& c : link.collisions) {
+      if (c.geometry.type != Geometry::Type::kSphere) continue;
+      lowest = std::min(lowest, (X_BL.back() * c.X_LG).translation().z() - c.geometry.radius);
+    }
+  }
+  PlacedRobot placed;
+  placed.X_FB = Eigen::Isometry3d::Identity();
+  placed.X_FB.translation() = Eigen::Vector3d(x, y, -lowest);
+  placed.X_FB.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  for (const Eigen::Isometry3d& X : X_BL) placed.X_FL.push_back(placed.X_FB * X);
+  return placed;
+}
+
 int Run(const Options& o) {
   const FieldSpec field = FieldSpec::Load(o.source_root / "models/field/field_2005.yaml");
   const RobotModel robot = RobotModel::Load(o.source_root / "models", o.model);
@@ -149,9 +195,38 @@ int Run(const Options& o) {
   const Eigen::Vector2d p_FBall(-0.15, 0.05);
   renderer.SetLinkPoses(ball, {Translation(p_FBall.x(), p_FBall.y(), field.ball_radius)});
 
+  // Robot red1 on its own half, turned 22 deg right of +x, its head tilted
+  // 10 deg down: its camera sees the ball, the sky-blue goal and the
+  // pink-over-sky-blue beacon. Blue robots: a goalie and two field players.
+  const Eigen::Vector4d red(1.0, 0.12, 0.12, 1), blue(0.15, 0.3, 1.0, 1);
+  struct Player {
+    const char* name;
+    Eigen::Vector4d tint;
+    double x, y, yaw_deg;
+  };
+  const Player players[] = {{"red1", red, -0.95, 0.36, -22},   {"red2", red, -1.6, -0.9, 20},
+                            {"blue1", blue, 2.5, 0.05, 180},   {"blue2", blue, 0.7, -0.55, 160},
+                            {"blue3", blue, 1.2, 0.9, -150}};
+  const std::string urdf_folder = robot.name == "ERS-210" ? "ers210" : "ers7";
+  const std::string urdf_name = robot.name == "ERS-210" ? "ers210.urdf" : "ers7.urdf";
+  const Description robot_description = LoadUrdf(o.source_root / "models" / urdf_folder / urdf_name);
+  JointArray<double> q = SafePosture(o.source_root);
+  q[Joint::kHeadTilt] = -10 * kDeg;
+  Eigen::Isometry3d X_FC = Eigen::Isometry3d::Identity();
+  for (const Player& player : players) {
+    const PlacedRobot placed = Place(robot_description, player.x, player.y, player.yaw_deg * kDeg, q);
+    if (std::string(player.name) == "red1") {
+      X_FC = placed.X_FB * LinkPose(robot_description, "camera", q);
+    }
+    if (!o.robots) continue;
+    const BodyId id = renderer.AddBody(robot_description, player.name, player.tint);
+    renderer.SetLinkPoses(id, placed.X_FL);
+  }
+
   // Overview: above the right sideline (y < 0), looking at the centre of the field.
   const CameraSpec overview = OverviewCamera(o.overview_width, o.overview_height, 60 * kDeg);
   const Eigen::Isometry3d X_FOverview = LookAt({0, -4.6, 3.6}, {0, -0.25, 0});
+  std::cout << "red1's camera at " << X_FC.translation().transpose() << " m in F\n";
   RgbImage image;
   renderer.RenderCamera(X_FOverview, overview, &image, RenderModeFromName(o.mode));
   WritePng(image, o.out_dir / "overview.png");
@@ -165,12 +240,6 @@ int Run(const Options& o) {
     }
   }
 
-  // Robot camera: 0.2 m above the own half, turned 22 deg right of +x and
-  // pitched 10 deg down: the sky-blue goal, the pink-over-sky-blue beacon and the ball.
-  const Eigen::Vector3d p_FEye(-0.8, 0.3, 0.20);
-  const double yaw = -22 * kDeg, pitch = -10 * kDeg;
-  const Eigen::Vector3d forward(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
-  const Eigen::Isometry3d X_FC = LookAt(p_FEye, p_FEye + forward);
   renderer.RenderCamera(X_FC, robot.camera, &image);
   if (o.camera_model) {
     ParamReader reader = ParamReader::FromFile(o.source_root / "config/defaults/camera_model.yaml");

@@ -1,5 +1,8 @@
 #include "uchilsim/render/renderer.h"
 
+// OpenGL 1.5 buffer objects (glGenBuffers, ...) are declared by glext.h only
+// with prototypes requested; libOSMesa exports them.
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>
 
 #include <assimp/postprocess.h>
@@ -9,6 +12,7 @@
 #include <array>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <numbers>
@@ -41,7 +45,40 @@ struct TriangleSoup {
     Vertex(c, n);
   }
   std::size_t size() const { return positions.size() / 9; }
+
+  // Closed: every edge is shared by exactly two triangles that run it in
+  // opposite directions (a consistently wound, watertight surface).
+  // Primitives are closed by construction.
+  bool closed = true;
 };
+
+// Whether a mesh is closed and wound counter-clockwise seen from outside
+// (positive signed volume): then its back faces can be culled and one-sided
+// lighting suffices. Vertices are matched by position to 1e-7 m.
+bool ClosedAndOutward(const TriangleSoup& soup) {
+  std::map<std::array<long long, 3>, int> ids;
+  auto id = [&](std::size_t vertex) {
+    std::array<long long, 3> key{};
+    for (std::size_t k = 0; k < 3; ++k) key[k] = std::llround(soup.positions[3 * vertex + k] * 1e7);
+    return ids.emplace(key, static_cast<int>(ids.size())).first->second;
+  };
+  std::map<std::pair<int, int>, int> edges;  // directed edge -> count
+  double volume6 = 0;
+  for (std::size_t t = 0; t < soup.size(); ++t) {
+    const int a = id(3 * t), b = id(3 * t + 1), c = id(3 * t + 2);
+    if (a == b || b == c || c == a) continue;  // degenerate
+    for (auto [from, to] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) ++edges[{from, to}];
+    const Eigen::Map<const Eigen::Vector3f> p0(&soup.positions[9 * t]), p1(&soup.positions[9 * t + 3]),
+        p2(&soup.positions[9 * t + 6]);
+    volume6 += static_cast<double>(p0.dot(p1.cross(p2)));
+  }
+  for (const auto& [edge, count] : edges) {
+    if (count != 1) return false;
+    const auto reverse = edges.find({edge.second, edge.first});
+    if (reverse == edges.end() || reverse->second != 1) return false;
+  }
+  return volume6 > 0;
+}
 
 // Each face is a grid of cells no longer than `cell` along either side, so that
 // wireframe and point modes show large surfaces (the carpet) as surfaces; the
@@ -157,6 +194,7 @@ TriangleSoup LoadMesh(const std::string& file, const Eigen::Vector3d& scale) {
     }
   }
   if (soup.size() == 0) throw std::runtime_error(file + ": the mesh has no triangles");
+  soup.closed = ClosedAndOutward(soup);
   return soup;
 }
 
@@ -181,8 +219,6 @@ std::string GeometryKey(const Geometry& g) {
   return key.str();
 }
 
-GLdouble* Data(Eigen::Matrix4d& m) { return m.data(); }
-
 }  // namespace
 
 RenderMode RenderModeFromName(const std::string& name) {
@@ -194,21 +230,38 @@ RenderMode RenderModeFromName(const std::string& name) {
 }
 
 struct Renderer::Impl {
-  // One geometry's display lists, shared by every visual that uses it.
-  struct GeometryLists {
-    GLuint triangles = 0;  // GL_TRIANGLES with normals
-    GLuint box_edges = 0;  // the 12 edges of its bounding box in G
-    long triangle_count = 0;
+  // One geometry, tessellated or loaded once and shared by every visual that
+  // uses it: unique vertices (position, normal) and triangles as indices.
+  struct GeometryData {
+    std::vector<Eigen::Vector3f> positions, normals;
+    std::vector<std::uint32_t> indices;
+    Eigen::Vector3d min, max;  // bounding box in G
+    bool closed = true;
+    GLuint box_edges = 0;  // display list: the 12 edges of the bounding box
   };
-  // The display lists of one link: visuals grouped into closed primitives
-  // (back faces culled in solid passes) and meshes (never culled: the AIBO
-  // meshes are not watertight), each in lit colours and in class colours.
-  struct LinkLists {
-    GLuint solid_closed = 0, solid_open = 0, class_closed = 0, class_open = 0, boxes = 0;
+  // A vertex of a link's merged buffer, in L: 32 bytes.
+  struct Vertex {
+    GLfloat position[3];
+    GLfloat normal[3];
+    GLubyte rgba[4];        // lit colour (tint applied), 0..255
+    GLubyte class_rgba[4];  // ColorClass in red, for class images
+  };
+  // One link of one body: all its visuals merged into one vertex and one
+  // index buffer (X_LG and colours baked in), closed surfaces (primitives and
+  // closed meshes: back faces culled in solid passes) before open meshes (not
+  // culled, lit from both sides): one draw call per link and kind. Also a
+  // display list of its visuals' bounding boxes and a sphere bounding it all
+  // in L for frustum culling.
+  struct LinkDraw {
+    GLuint vertices = 0, indices = 0;
+    GLsizei closed_indices = 0, open_indices = 0;
+    GLuint boxes = 0;
+    Eigen::Vector3d p_LCentre = Eigen::Vector3d::Zero();
+    double radius = -1;  // < 0: nothing to draw
   };
   struct Body {
     std::string name;
-    std::vector<LinkLists> links;
+    std::vector<LinkDraw> links;
     std::vector<Eigen::Isometry3d> X_FL;
     bool visible = true;
   };
@@ -218,11 +271,13 @@ struct Renderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<std::uint8_t> buffer;  // the OSMesa colour buffer, RGBA, bottom row first
   int buffer_width = 0, buffer_height = 0;
-  std::map<std::string, GeometryLists> geometries;
+  std::map<std::string, GeometryData> geometries;
   std::vector<Body> bodies;
-  std::vector<GLuint> lists;  // every list made, for the destructor
+  std::vector<GLuint> lists;          // every display list made, for the destructor
+  std::vector<GLuint> buffers;        // every buffer object made
   std::vector<std::uint8_t> samples;  // supersampled RGB before the box filter
   long triangles = 0;
+  int links_drawn = 0, links_culled = 0;  // in the last frame
 
   explicit Impl(const RendererOptions& o) : options(o) {
     if (options.width_px <= 0 || options.height_px <= 0) {
@@ -242,6 +297,10 @@ struct Renderer::Impl {
     if (context == nullptr) return;
     MakeCurrent();
     for (GLuint list : lists) glDeleteLists(list, 1);
+    if (!buffers.empty()) glDeleteBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
+    // Unbind before destroying: Mesa keeps a pointer to the current context,
+    // and the next OSMesaMakeCurrent (another Renderer) would use it.
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(context);
   }
 
@@ -279,7 +338,7 @@ struct Renderer::Impl {
     const GLfloat a = static_cast<GLfloat>(options.ambient), d = static_cast<GLfloat>(options.diffuse);
     const GLfloat ambient[4] = {a, a, a, 1}, diffuse[4] = {d, d, d, 1}, none[4] = {0, 0, 0, 1};
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);  // open meshes are lit from both sides
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);  // on only while open meshes are drawn
     glLightfv(GL_LIGHT0, GL_AMBIENT, none);
     glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
     glLightfv(GL_LIGHT0, GL_SPECULAR, none);
@@ -294,7 +353,18 @@ struct Renderer::Impl {
     return list;
   }
 
-  const GeometryLists& Upload(const Geometry& g) {
+  GLuint NewBuffer(GLenum target, std::size_t bytes, const void* data) {
+    GLuint id = 0;
+    glGenBuffers(1, &id);
+    if (id == 0) throw std::runtime_error("Renderer: glGenBuffers failed");
+    buffers.push_back(id);
+    glBindBuffer(target, id);
+    glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+    glBindBuffer(target, 0);
+    return id;
+  }
+
+  const GeometryData& GeometryFor(const Geometry& g) {
     const std::string key = GeometryKey(g);
     if (auto it = geometries.find(key); it != geometries.end()) return it->second;
     TriangleSoup soup;
@@ -304,18 +374,24 @@ struct Renderer::Impl {
       case Geometry::Type::kCylinder: soup = TessellateCylinder(g.radius, g.length, options.cylinder_slices); break;
       case Geometry::Type::kMesh: soup = LoadMesh(g.mesh_file, g.mesh_scale); break;
     }
-    GeometryLists out;
-    out.triangle_count = static_cast<long>(soup.size());
-    triangles += out.triangle_count;
-    out.triangles = NewList();
-    glNewList(out.triangles, GL_COMPILE);
-    glBegin(GL_TRIANGLES);
+    GeometryData out;
+    out.closed = soup.closed;
+    out.min = soup.min;
+    out.max = soup.max;
+    triangles += static_cast<long>(soup.size());
+    // Identical vertices (position and normal) are shared, so that each is
+    // transformed and lit once per draw.
+    std::map<std::array<float, 6>, std::uint32_t> index_of;
     for (std::size_t i = 0; i < soup.positions.size(); i += 3) {
-      glNormal3fv(&soup.normals[i]);
-      glVertex3fv(&soup.positions[i]);
+      const std::array<float, 6> vertex{soup.positions[i], soup.positions[i + 1], soup.positions[i + 2],
+                                        soup.normals[i],   soup.normals[i + 1],   soup.normals[i + 2]};
+      const auto [it, added] = index_of.emplace(vertex, static_cast<std::uint32_t>(out.positions.size()));
+      if (added) {
+        out.positions.emplace_back(vertex[0], vertex[1], vertex[2]);
+        out.normals.emplace_back(vertex[3], vertex[4], vertex[5]);
+      }
+      out.indices.push_back(it->second);
     }
-    glEnd();
-    glEndList();
     out.box_edges = NewList();
     glNewList(out.box_edges, GL_COMPILE);
     glBegin(GL_LINES);
@@ -334,26 +410,68 @@ struct Renderer::Impl {
     }
     glEnd();
     glEndList();
-    return geometries.emplace(key, out).first->second;
+    return geometries.emplace(key, std::move(out)).first->second;
   }
 
-  // A list drawing `visuals` (with their X_LG) in the given colours.
-  template <typename ColourOf>
-  GLuint LinkList(const std::vector<const Visual*>& visuals, ColourOf colour_of, bool edges) {
-    if (visuals.empty()) return 0;
-    const GLuint list = NewList();
-    glNewList(list, GL_COMPILE);
-    for (const Visual* v : visuals) {
-      const GeometryLists& g = geometries.at(GeometryKey(v->geometry));
-      colour_of(*v);
-      Eigen::Matrix4d X_LG = v->X_LG.matrix();
+  // Merges `visuals` of one link (tint applied) into its buffers.
+  LinkDraw MakeLink(const std::vector<Visual>& visuals) {
+    LinkDraw link;
+    if (visuals.empty()) return link;
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> closed_indices, open_indices;
+    std::vector<Eigen::Vector3d> corners_L;
+    for (const Visual& v : visuals) GeometryFor(v.geometry);  // makes display lists: not inside another
+    link.boxes = NewList();
+    glNewList(link.boxes, GL_COMPILE);
+    for (const Visual& v : visuals) {
+      const GeometryData& g = GeometryFor(v.geometry);
+      const auto base = static_cast<std::uint32_t>(vertices.size());
+      const Eigen::Isometry3f X_LG = v.X_LG.cast<float>();
+      for (std::size_t i = 0; i < g.positions.size(); ++i) {
+        Vertex vertex{};
+        const Eigen::Vector3f p_L = X_LG * g.positions[i];
+        const Eigen::Vector3f n_L = X_LG.linear() * g.normals[i];
+        for (int k = 0; k < 3; ++k) {
+          vertex.position[k] = p_L[k];
+          vertex.normal[k] = n_L[k];
+        }
+        for (int k = 0; k < 4; ++k) {
+          vertex.rgba[k] = static_cast<GLubyte>(std::lround(std::clamp(v.rgba[k], 0.0, 1.0) * 255));
+        }
+        vertex.class_rgba[0] = static_cast<GLubyte>(v.color_class);
+        vertex.class_rgba[3] = 255;
+        vertices.push_back(vertex);
+      }
+      std::vector<std::uint32_t>& indices = g.closed ? closed_indices : open_indices;
+      for (std::uint32_t index : g.indices) indices.push_back(base + index);
+      for (int bits = 0; bits < 8; ++bits) {
+        const Eigen::Vector3d p_G((bits & 1) ? g.max.x() : g.min.x(), (bits & 2) ? g.max.y() : g.min.y(),
+                                  (bits & 4) ? g.max.z() : g.min.z());
+        corners_L.push_back(v.X_LG * p_G);
+      }
+      glColor4d(v.rgba[0], v.rgba[1], v.rgba[2], v.rgba[3]);
+      const Eigen::Matrix4d X = v.X_LG.matrix();
       glPushMatrix();
-      glMultMatrixd(Data(X_LG));
-      glCallList(edges ? g.box_edges : g.triangles);
+      glMultMatrixd(X.data());
+      glCallList(g.box_edges);
       glPopMatrix();
     }
     glEndList();
-    return list;
+    link.closed_indices = static_cast<GLsizei>(closed_indices.size());
+    link.open_indices = static_cast<GLsizei>(open_indices.size());
+    closed_indices.insert(closed_indices.end(), open_indices.begin(), open_indices.end());
+    link.vertices = NewBuffer(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data());
+    link.indices =
+        NewBuffer(GL_ELEMENT_ARRAY_BUFFER, closed_indices.size() * sizeof(std::uint32_t), closed_indices.data());
+    Eigen::Vector3d lo = corners_L[0], hi = corners_L[0];
+    for (const Eigen::Vector3d& p : corners_L) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    link.p_LCentre = (lo + hi) / 2;
+    link.radius = 0;
+    for (const Eigen::Vector3d& p : corners_L) link.radius = std::max(link.radius, (p - link.p_LCentre).norm());
+    return link;
   }
 
   BodyId AddBody(const Description& description, const std::string& instance_name,
@@ -367,33 +485,15 @@ struct Renderer::Impl {
     Body body;
     body.name = instance_name;
     body.X_FL.assign(description.links.size(), Eigen::Isometry3d::Identity());
-    // Each visual as drawn in this body: the tint applied.
-    std::vector<std::vector<Visual>> painted(description.links.size());
-    for (std::size_t l = 0; l < description.links.size(); ++l) {
-      for (Visual v : description.links[l].visuals) {
-        Upload(v.geometry);
+    for (const Link& link : description.links) {
+      std::vector<Visual> painted = link.visuals;  // as this body draws them: the tint applied
+      for (Visual& v : painted) {
         if (tint && v.material == "robot_body") {
           v.rgba = v.rgba.cwiseProduct(*tint);
           v.color_class = (*tint)[0] >= (*tint)[2] ? ColorClass::kRed : ColorClass::kBlue;
         }
-        painted[l].push_back(std::move(v));
       }
-    }
-    auto lit = [](const Visual& v) { glColor4d(v.rgba[0], v.rgba[1], v.rgba[2], v.rgba[3]); };
-    auto flat = [](const Visual& v) { glColor3ub(static_cast<GLubyte>(v.color_class), 0, 0); };
-    for (const std::vector<Visual>& visuals : painted) {
-      std::vector<const Visual*> closed, open, all;
-      for (const Visual& v : visuals) {
-        (v.geometry.type == Geometry::Type::kMesh ? open : closed).push_back(&v);
-        all.push_back(&v);
-      }
-      LinkLists link;
-      link.solid_closed = LinkList(closed, lit, false);
-      link.solid_open = LinkList(open, lit, false);
-      link.class_closed = LinkList(closed, flat, false);
-      link.class_open = LinkList(open, flat, false);
-      link.boxes = LinkList(all, lit, true);
-      body.links.push_back(link);
+      body.links.push_back(MakeLink(painted));
     }
     bodies.push_back(std::move(body));
     return BodyId{static_cast<int>(bodies.size()) - 1};
@@ -426,15 +526,15 @@ struct Renderer::Impl {
   void Draw(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, Pass pass) {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    const double n = options.near_clip;
-    const double tx = n * std::tan(camera.horizontal_fov / 2), ty = n * std::tan(camera.vertical_fov / 2);
-    glFrustum(-tx, tx, -ty, ty, n, options.far_clip);
+    const double near = options.near_clip;
+    const double tx = near * std::tan(camera.horizontal_fov / 2), ty = near * std::tan(camera.vertical_fov / 2);
+    glFrustum(-tx, tx, -ty, ty, near, options.far_clip);
     // OpenGL eye frame E: +x right, +y up, -z forward; C: +x right, +y down, +z forward.
     glMatrixMode(GL_MODELVIEW);
     Eigen::Isometry3d X_EC = Eigen::Isometry3d::Identity();
     X_EC.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-    Eigen::Matrix4d X_EF = (X_EC * X_FC.inverse()).matrix();
-    glLoadMatrixd(Data(X_EF));
+    const Eigen::Matrix4d X_EF = (X_EC * X_FC.inverse()).matrix();
+    glLoadMatrixd(X_EF.data());
 
     const bool lit = pass == Pass::kLit;
     if (lit) {
@@ -449,30 +549,80 @@ struct Renderer::Impl {
       glShadeModel(GL_FLAT);
     }
     glPolygonMode(GL_FRONT_AND_BACK, pass == Pass::kWireframe ? GL_LINE : pass == Pass::kPoints ? GL_POINT : GL_FILL);
+    // State changes make Mesa revalidate: culling is set once per pass, and
+    // changed only around open meshes.
     const bool cull = pass == Pass::kLit || pass == Pass::kClasses;
+    if (cull) glEnable(GL_CULL_FACE);
+    if (pass != Pass::kBoxes) {
+      glEnableClientState(GL_VERTEX_ARRAY);
+      glEnableClientState(GL_COLOR_ARRAY);
+      if (lit) glEnableClientState(GL_NORMAL_ARRAY);
+    }
 
+    // Frustum culling: the inward normals of the four side planes in C (they
+    // pass through the origin of C) and the near and far planes.
+    const double ch = std::cos(camera.horizontal_fov / 2), sh = std::sin(camera.horizontal_fov / 2);
+    const double cv = std::cos(camera.vertical_fov / 2), sv = std::sin(camera.vertical_fov / 2);
+    const Eigen::Vector3d planes[4] = {{ch, 0, sh}, {-ch, 0, sh}, {0, cv, sv}, {0, -cv, sv}};
+    const Eigen::Isometry3d X_CF = X_FC.inverse();
+    auto outside = [&](const Eigen::Vector3d& p_C, double r) {
+      if (p_C.z() < options.near_clip - r || p_C.z() > options.far_clip + r) return true;
+      for (const Eigen::Vector3d& normal : planes) {
+        if (normal.dot(p_C) < -r) return true;
+      }
+      return false;
+    };
+
+    constexpr auto kStride = static_cast<GLsizei>(sizeof(Vertex));
+    auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
+    links_drawn = 0;
+    links_culled = 0;
     for (const Body& body : bodies) {
       if (!body.visible) continue;
       for (std::size_t l = 0; l < body.links.size(); ++l) {
-        const LinkLists& link = body.links[l];
-        Eigen::Matrix4d X_FL = body.X_FL[l].matrix();
+        const LinkDraw& link = body.links[l];
+        if (link.radius < 0) continue;
+        if (outside(X_CF * (body.X_FL[l] * link.p_LCentre), link.radius)) {
+          ++links_culled;
+          continue;
+        }
+        ++links_drawn;
+        const Eigen::Matrix4d X_FL = body.X_FL[l].matrix();
         glPushMatrix();
-        glMultMatrixd(Data(X_FL));
+        glMultMatrixd(X_FL.data());
         if (pass == Pass::kBoxes) {
-          if (link.boxes) glCallList(link.boxes);
+          glCallList(link.boxes);
         } else {
-          const GLuint closed = pass == Pass::kClasses ? link.class_closed : link.solid_closed;
-          const GLuint open = pass == Pass::kClasses ? link.class_open : link.solid_open;
-          if (closed) {
-            if (cull) glEnable(GL_CULL_FACE);
-            glCallList(closed);
-            glDisable(GL_CULL_FACE);
+          glBindBuffer(GL_ARRAY_BUFFER, link.vertices);
+          glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, link.indices);
+          glVertexPointer(3, GL_FLOAT, kStride, offset(offsetof(Vertex, position)));
+          if (lit) glNormalPointer(GL_FLOAT, kStride, offset(offsetof(Vertex, normal)));
+          if (pass == Pass::kClasses) {
+            glColorPointer(4, GL_UNSIGNED_BYTE, kStride, offset(offsetof(Vertex, class_rgba)));
+          } else {
+            glColorPointer(4, GL_UNSIGNED_BYTE, kStride, offset(offsetof(Vertex, rgba)));
           }
-          if (open) glCallList(open);
+          if (link.closed_indices > 0) {
+            glDrawElements(GL_TRIANGLES, link.closed_indices, GL_UNSIGNED_INT, nullptr);
+          }
+          if (link.open_indices > 0) {  // open meshes: not culled, lit from both sides
+            glDisable(GL_CULL_FACE);
+            if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+            glDrawElements(GL_TRIANGLES, link.open_indices, GL_UNSIGNED_INT,
+                           offset(static_cast<std::size_t>(link.closed_indices) * sizeof(std::uint32_t)));
+            if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+            if (cull) glEnable(GL_CULL_FACE);
+          }
         }
         glPopMatrix();
       }
     }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisable(GL_CULL_FACE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
 
@@ -574,7 +724,15 @@ void Renderer::RenderClearOnly(const CameraSpec& camera, RgbImage* image) {
   Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());
 }
 
-long Renderer::UploadedTriangles() const { return impl_->triangles; }
+Renderer::Stats Renderer::GetStats() const {
+  Stats stats;
+  stats.triangles = impl_->triangles;
+  stats.geometries = static_cast<int>(impl_->geometries.size());
+  for (const auto& [key, g] : impl_->geometries) stats.open_geometries += g.closed ? 0 : 1;
+  stats.links_drawn = impl_->links_drawn;
+  stats.links_culled = impl_->links_culled;
+  return stats;
+}
 
 CameraSpec OverviewCamera(int width_px, int height_px, double horizontal_fov) {
   CameraSpec spec;

@@ -19,6 +19,9 @@
 // and scaled by mesh_scale. Colour comes from Visual::rgba (a mesh's own
 // material colours are ignored). Each geometry is uploaded once into display
 // lists and shared between bodies (8 robots of one model upload each mesh once).
+// Closed surfaces (primitives, and meshes found watertight and wound outward at
+// load) have their back faces culled; open meshes are drawn two-sided. Links
+// outside the camera's view are skipped (a bounding sphere per link).
 //
 // Lighting (solid mode): global ambient + one directional light, no specular,
 // so a surface of colour c facing the light shows c * (ambient + diffuse * cos).
@@ -31,7 +34,8 @@
 //
 // Threads: a Renderer owns one OSMesa context; create it and call every method
 // on one thread. Several Renderers may live on one thread (each call makes its
-// own context current).
+// own context current). Destroy Renderers before main returns, not as statics:
+// Mesa's exit handlers may already have run then.
 //
 // Errors: set-up (the constructor, AddBody) throws std::runtime_error when
 // OSMesa fails or a mesh cannot be read, naming the file. Per-frame calls throw
@@ -115,8 +119,14 @@ class Renderer {
   /// fixed cost of a frame (the benchmark's baseline).
   void RenderClearOnly(const CameraSpec& camera, RgbImage* image);
 
-  /// Triangles uploaded so far (shared geometry counted once).
-  long UploadedTriangles() const;
+  struct Stats {
+    long triangles = 0;        ///< uploaded so far (shared geometry counted once)
+    int geometries = 0;        ///< distinct geometries uploaded
+    int open_geometries = 0;   ///< of which open meshes (drawn two-sided, not culled)
+    int links_drawn = 0;       ///< by the last Render* call, after frustum culling
+    int links_culled = 0;      ///< skipped by it: their bounding sphere is outside the view
+  };
+  Stats GetStats() const;
 
  private:
   struct Impl;

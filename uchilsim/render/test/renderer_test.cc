@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "uchilsim/model/field.h"
+#include "uchilsim/model/load_urdf.h"
 
 namespace uchile::sim {
 namespace {
@@ -268,6 +269,15 @@ TEST_F(RendererTest, RenderModesGiveDifferentNonEmptyImages) {
       drawn += !std::equal(&image.pixels[i], &image.pixels[i] + 3, &background.pixels[i]);
     }
     EXPECT_GT(drawn, 500) << "mode " << static_cast<int>(mode);
+    // Every mode draws each object in its colour: the yellow goal and the green carpet.
+    long yellow = 0, green = 0;
+    for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
+      const std::uint8_t* p = &image.pixels[i];
+      yellow += p[0] > 120 && p[1] > 100 && p[2] < 60 && p[1] < p[0];
+      green += p[1] > 60 && p[1] > 2 * p[0] && p[1] > 2 * p[2];
+    }
+    EXPECT_GT(yellow, 20) << "mode " << static_cast<int>(mode);
+    EXPECT_GT(green, 20) << "mode " << static_cast<int>(mode);
     images.push_back(std::move(image));
   }
   for (std::size_t a = 0; a < images.size(); ++a) {
@@ -339,6 +349,44 @@ TEST_F(RendererTest, SupersamplingKeepsTheGeometryAndFlatColours) {
   EXPECT_EQ(classes_plain.pixels, classes_supersampled.pixels);
 }
 
+TEST(Renderer, SeveralRenderersOnOneThreadInterleaveAndEndInAnyOrder) {
+  const FieldSpec spec = FieldSpec::Load(kFieldFile);
+  const Description field = BuildFieldDescription(spec);
+  auto first = std::make_unique<Renderer>();
+  auto second = std::make_unique<Renderer>();
+  auto third = std::make_unique<Renderer>();
+  first->AddBody(field, "field");
+  second->AddBody(field, "field");
+  third->AddBody(field, "field");
+  const Eigen::Isometry3d X_FC = LookAt({0, 0, 0.3}, {1, 0, 0});
+  RgbImage a, b, c;
+  first->RenderCamera(X_FC, Ers7Camera(), &a);
+  second->RenderCamera(X_FC, Ers7Camera(), &b);
+  first.reset();  // the one made first, not current
+  third->RenderCamera(X_FC, Ers7Camera(), &c);
+  third.reset();  // the current one
+  second->RenderCamera(X_FC, Ers7Camera(), &b);
+  EXPECT_EQ(a.pixels, b.pixels);
+  EXPECT_EQ(a.pixels, c.pixels);
+  second.reset();
+}
+
+TEST_F(RendererTest, BodiesOutsideTheViewAreSkippedWithoutChangingTheImage) {
+  const Eigen::Isometry3d X_FC = CameraAt({0, 0, 0.25}, {1, 0, 0});
+  PlaceBall(1.0, 0.0);
+  RgbImage with_ball, ball_behind, no_ball;
+  renderer_.RenderCamera(X_FC, Ers7Camera(), &with_ball);
+  EXPECT_EQ(renderer_.GetStats().links_culled, 0);
+  PlaceBall(-1.0, 0.0);  // behind the camera
+  renderer_.RenderCamera(X_FC, Ers7Camera(), &ball_behind);
+  EXPECT_EQ(renderer_.GetStats().links_culled, 1);
+  EXPECT_EQ(renderer_.GetStats().links_drawn, 1);  // the field
+  renderer_.SetVisible(ball_, false);
+  renderer_.RenderCamera(X_FC, Ers7Camera(), &no_ball);
+  EXPECT_EQ(ball_behind.pixels, no_ball.pixels);
+  EXPECT_NE(with_ball.pixels, no_ball.pixels);
+}
+
 TEST(LookAt, GivesTheOpticalFrameRightIsXDownIsYForwardIsZ) {
   const Eigen::Isometry3d X_FC = LookAt({0, 0, 1}, {2, 0, 1});
   EXPECT_TRUE(X_FC.linear().col(2).isApprox(Eigen::Vector3d(1, 0, 0)));   // forward
@@ -407,7 +455,10 @@ TEST_F(MeshTest, TintedMeshShowsTheTeamColourAndClass) {
   const Description robot = CubeRobot((dir_ / "cube.obj").string());
   const BodyId blue = renderer.AddBody(robot, "blue1", Eigen::Vector4d(0.15, 0.25, 1.0, 1));
   const BodyId red = renderer.AddBody(robot, "red1", Eigen::Vector4d(1.0, 0.15, 0.15, 1));
-  EXPECT_EQ(renderer.UploadedTriangles(), 12 + (2 * 32 * 16 - 2 * 32));  // cube + sphere, shared by both bodies
+  const Renderer::Stats stats = renderer.GetStats();
+  EXPECT_EQ(stats.triangles, 12 + (2 * 32 * 16 - 2 * 32));  // cube + sphere, shared by both bodies
+  EXPECT_EQ(stats.geometries, 2);
+  EXPECT_EQ(stats.open_geometries, 0);  // the cube is closed
   renderer.SetLinkPoses(blue, {Translation(0.6, 0.1, 0.05), Translation(0.6, 0.1, 0.2)});
   renderer.SetLinkPoses(red, {Translation(0.6, -0.1, 0.05), Translation(0.6, -0.1, 0.2)});
   const Eigen::Isometry3d X_FC = CameraAt({0, 0, 0.1}, {0.6, 0, 0.05});
@@ -452,6 +503,45 @@ TEST_F(MeshTest, MisuseIsReportedNotIgnored) {
   EXPECT_FALSE(renderer.FindBody("nobody").has_value());
   RgbImage image;
   EXPECT_THROW(renderer.RenderCamera(Eigen::Isometry3d::Identity(), CameraSpec{}, &image), std::invalid_argument);
+}
+
+// The ERS-7 of models/ers7/ers7.urdf at the zero pose, body frame B 0.2 m up.
+std::vector<Eigen::Isometry3d> Ers7LinkPoses(const Description& robot, const Eigen::Isometry3d& X_FB) {
+  std::vector<Eigen::Isometry3d> X_FL;
+  for (const Link& link : robot.links) X_FL.push_back(X_FB * LinkPose(robot, link.name, JointArray<double>{}));
+  return X_FL;
+}
+
+TEST_F(RendererTest, Ers7SeesOutOfItsOwnHeadAndSeesTheOtherTeamsJacket) {
+  const Description robot = LoadUrdf(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/ers7/ers7.urdf");
+  Eigen::Isometry3d X_FB = Translation(-1.0, 0, 0.2);  // facing +x
+  const BodyId red1 = renderer_.AddBody(robot, "red1", Eigen::Vector4d(1, 0.12, 0.12, 1));
+  renderer_.SetLinkPoses(red1, Ers7LinkPoses(robot, X_FB));
+  Eigen::Isometry3d X_FOther = Translation(-0.3, 0, 0.2);  // 0.7 m ahead, facing -x
+  X_FOther.rotate(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()));
+  const BodyId blue1 = renderer_.AddBody(robot, "blue1", Eigen::Vector4d(0.15, 0.3, 1, 1));
+  renderer_.SetLinkPoses(blue1, Ers7LinkPoses(robot, X_FOther));
+  PlaceBall(0.0, -0.25);
+
+  const Eigen::Isometry3d X_FC = X_FB * LinkPose(robot, "camera", JointArray<double>{});
+  EXPECT_GT(X_FC.linear().col(2).x(), 0.99);  // the optical axis looks forward
+  const CameraSpec camera = Ers7Camera();
+  ClassImage classes;
+  renderer_.RenderClasses(X_FC, camera, &classes);
+  // Nothing of red1 itself in its view: no red pixel at all.
+  EXPECT_EQ(std::count(classes.pixels.begin(), classes.pixels.end(), static_cast<std::uint8_t>(ColorClass::kRed)), 0);
+  // blue1's jacket (its torso, tinted) and the ball where the pinhole puts them.
+  const Eigen::Vector2i torso = Project(X_FC, camera, X_FOther * Eigen::Vector3d(-0.05, 0, 0.0)).cast<int>();
+  ASSERT_TRUE(torso.x() >= 0 && torso.x() < camera.width_px && torso.y() >= 0 && torso.y() < camera.height_px);
+  EXPECT_EQ(classes.At(torso.x(), torso.y()), ColorClass::kBlue);
+  const Eigen::Vector2i ball = Project(X_FC, camera, {0.0, -0.25, spec_.ball_radius}).cast<int>();
+  ASSERT_TRUE(ball.x() >= 0 && ball.x() < camera.width_px && ball.y() >= 0 && ball.y() < camera.height_px);
+
+  EXPECT_EQ(classes.At(ball.x(), ball.y()), ColorClass::kOrange);
+  RgbImage rgb;
+  renderer_.RenderCamera(X_FC, camera, &rgb);
+  const std::uint8_t* jacket = rgb.At(torso.x(), torso.y());
+  EXPECT_GT(jacket[2], 2 * jacket[0]);
 }
 
 }  // namespace
