@@ -38,3 +38,9 @@ uchile_add_benchmark(render_benchmark
   LABELS sim
   LIBS uchile_sim_render uchile_sim_field uchile_sim_model
   SMOKE_ARGS --benchmark_min_time=0.05)
+
+# Its own program: it replaces the global operator new to count allocations.
+uchile_add_test(render_allocation_test
+  SOURCES test/render_allocation_test.cc
+  LABELS sim unit
+  LIBS uchile_sim_render uchile_sim_field uchile_sim_model)
