@@ -134,12 +134,16 @@ void BM_RobotCameraFullField(benchmark::State& state) {
   const double baseline = ClearOnlySeconds(TheScene().renderer, camera);
   RgbImage image;
   int frame = 0;
+  long links_drawn = 0;
   const auto start = Clock::now();
   for (auto _ : state) {
     scene.renderer.RenderCamera(Scene::CameraPose(frame++), camera, &image);
+    links_drawn += scene.renderer.GetStats().links_drawn;
     benchmark::DoNotOptimize(image.pixels.data());
   }
   Report(state, start, baseline);
+  // Links in view per frame (field 1, ball 1, an ERS-7 20), after frustum culling.
+  state.counters["links_drawn"] = static_cast<double>(links_drawn) / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
 }
 BENCHMARK(BM_RobotCameraFullField)
     ->ArgNames({"supersampling", "robots"})

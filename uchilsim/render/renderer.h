@@ -14,14 +14,17 @@
 // in pixel units where pixel (i, j) covers [i, i+1) x [j, j+1), so its centre
 // is at (i + 0.5, j + 0.5). Row 0 of an image is the top row.
 //
-// Geometry: boxes, spheres and cylinders are tessellated here; meshes (OBJ,
-// anything assimp reads) are loaded with their normals (generated if absent)
-// and scaled by mesh_scale. Colour comes from Visual::rgba (a mesh's own
-// material colours are ignored). Each geometry is uploaded once into display
-// lists and shared between bodies (8 robots of one model upload each mesh once).
-// Closed surfaces (primitives, and meshes found watertight and wound outward at
-// load) have their back faces culled; open meshes are drawn two-sided. Links
-// outside the camera's view are skipped (a bounding sphere per link).
+// Geometry: boxes (faces gridded, RendererOptions::box_cell), spheres and
+// cylinders are tessellated here; meshes (OBJ, anything assimp reads) are
+// loaded with their normals (generated if absent) and scaled by mesh_scale.
+// Each geometry is tessellated or read once and shared by every body. Colour
+// comes from Visual::rgba (a mesh's own material colours are ignored).
+// AddBody merges each link's visuals into one vertex and one index buffer
+// (OpenGL 1.5 buffer objects, X_LG and colours baked in), so a frame costs one
+// draw call per visible link. Closed surfaces (primitives, and meshes found
+// watertight and wound outward at load) have their back faces culled; open
+// meshes are drawn two-sided. Links whose bounding sphere lies outside the
+// camera's view are skipped (frustum culling).
 //
 // Lighting (solid mode): global ambient + one directional light, no specular,
 // so a surface of colour c facing the light shows c * (ambient + diffuse * cos).
@@ -42,7 +45,24 @@
 // std::invalid_argument only for programming errors (unknown body, wrong
 // number of poses, a camera spec without a size or field of view).
 // Allocation per frame: none once images and the framebuffer have their size
-// (the framebuffer grows to the largest camera rendered so far).
+// (the framebuffer grows to the largest camera rendered so far); checked by
+// test/render_allocation_test.cc.
+//
+// Use in the simulator (set-up, then per robot camera frame):
+//   Renderer renderer;                                    // one per thread
+//   renderer.AddBody(BuildFieldDescription(field), "field");
+//   BodyId ball = renderer.AddBody(BuildBallDescription(field), "ball");
+//   BodyId blue1 = renderer.AddBody(LoadUrdf(".../ers7.urdf"), "blue1", kBlueTint);
+//   CameraModel camera_model(LoadParams<CameraModelParams>(config, "camera_model", &origins));
+//   std::mt19937_64 rng(seed);                            // one seeded generator per camera
+//   per frame:
+//     renderer.SetLinkPoses(ball, {X_FBall});             // from physics, every body that moved
+//     renderer.SetLinkPoses(blue1, X_FL);                 // one X_FL per link, Description order
+//     renderer.SetVisible(blue1, false);                  // optional: its own body out of its view
+//     renderer.RenderCamera(X_FC, model.camera, &rgb);    // X_FC = X_FL[camera link]
+//     camera_model.Apply(&rgb, rng);
+//     RgbToYuvPlanar(rgb, &frame);                        // + utime, joints, exposure: the caller's
+//     renderer.RenderClasses(X_FC, model.camera, &classes);  // only when ground truth is wanted
 
 #include <Eigen/Geometry>
 #include <memory>
