@@ -30,6 +30,7 @@ set_target_properties(render-demo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 
 uchile_add_test(render_test
   SOURCES test/renderer_test.cc test/camera_model_test.cc test/yuv_test.cc test/image_io_test.cc
+          test/lsan_suppressions.cc
   LABELS sim unit
   LIBS uchile_sim_render uchile_sim_field uchile_sim_model)
 
@@ -41,6 +42,6 @@ uchile_add_benchmark(render_benchmark
 
 # Its own program: it replaces the global operator new to count allocations.
 uchile_add_test(render_allocation_test
-  SOURCES test/render_allocation_test.cc
+  SOURCES test/render_allocation_test.cc test/lsan_suppressions.cc
   LABELS sim unit
   LIBS uchile_sim_render uchile_sim_field uchile_sim_model)
