@@ -41,6 +41,11 @@ def a_match_is_played_and_writes_its_result_and_log():
                         "red2/percepts", "blue1/localization", "clock_ack"):
             check(f"\n{channel}:" in "\n" + cmp.stdout, f"{channel} is in the log:\n{cmp.stdout}")
         check("/camera:" not in cmp.stdout, "camera images only with --log-camera")
+        # The final scene is saved and starts the next match.
+        scene = os.path.join(out, "final_scene.yaml")
+        check(os.path.exists(scene), "final_scene.yaml written")
+        proc = _match(os.path.join(tmp, "b"), "--robots", "2", "--scene", scene)
+        check(proc.returncode == 0, f"a match from the saved scene: {proc.stderr[-1500:]}")
 
 
 def two_matches_with_one_seed_are_identical_and_another_seed_differs():

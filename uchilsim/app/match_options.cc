@@ -36,7 +36,8 @@ Usage: uchile-match [options]
   --help              this text
 
 Prints progress (simulated time, score, speed against real time) and the result.
-Each robot process logs to DIR/logs/<robot>_<process>.log.
+Each robot process logs to DIR/logs/<robot>_<process>.log; where everything ended
+up is saved as a scene, DIR/final_scene.yaml (--scene reads it).
 Writes DIR/result.json (deterministic: same seed, same file) and DIR/match.lcm (an
 LCM log of every message, stamped with simulated time, camera images only with
 --log-camera; lcm-logplayer reads it; same seed, same file).

@@ -370,6 +370,24 @@ struct Simulator::Impl {
     bus->Publish(std::string(platform::kGroundTruthChannel), *truth);
   }
 
+  /// Where everything ended up, as a scene a later match can start from.
+  Scene FinalScene() {
+    Scene scene;
+    for (const SimRobot& robot : robots) {
+      const Eigen::Isometry3d X_WB = physics->RobotPose(robot.physics);
+      const Eigen::Vector3d x_axis = X_WB.linear().col(0);
+      SceneRobot entry;
+      entry.name = robot.name;
+      entry.model = options.model;
+      entry.X_FR.p = X_WB.translation().head<2>();
+      entry.X_FR.theta = std::atan2(x_axis.y(), x_axis.x());
+      scene.robots.push_back(entry);
+    }
+    const BallState ball = physics->ReadBall();
+    scene.ball = SceneBall{ball.p_WBall.head<2>(), ball.v_WBall_W.head<2>()};
+    return scene;
+  }
+
   void RecordVideoFrame(RgbImage* overview) {
     static const Eigen::Isometry3d X_FC = LookAt({0, -4.6, 3.4}, {0, 0, 0});
     const CameraSpec spec = OverviewCamera(params.overview_width_px, params.overview_height_px, 1.2);
@@ -437,6 +455,7 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
   }
   s.clock->PublishEnd();
   s.processes.AwaitExit(5000);
+  SaveScene(s.FinalScene(), fs::path(s.options.output_dir) / "final_scene.yaml");
   if (s.video) s.video->Close();
   return result;
 }
