@@ -32,9 +32,10 @@ MODELS = ("ers7", "ers210")
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 ROUNDING = 0.3        # rounded-box corner radius as a fraction of the box's smallest side
-EDGE_SEGMENTS = 2     # segments along each rounded edge (a box has 6 (2K+1)^2 quads)
-SPHERE_STACKS, SPHERE_SLICES = 8, 16
-CYLINDER_SEGMENTS = 20
+EDGE_SEGMENTS = 1     # segments along each rounded edge (a box has 6 (2K+1)^2 quads); 1 keeps a
+                      # 208x160 camera cheap: a robot covers few pixels
+SPHERE_STACKS, SPHERE_SLICES = 6, 12
+CYLINDER_SEGMENTS = 12
 
 # Decorative parts in the head link, relative to the head's collision box (centre c, size s):
 # (part, shape, centre as c + fraction * s per axis (+ offset [m]), size or radii [m]).
