@@ -25,16 +25,16 @@
 #endif
 
 namespace {
-std::atomic<bool> g_counting{false};
+[[maybe_unused]] std::atomic<bool> g_counting{false};
 std::atomic<long> g_malloc_calls{0};
 std::atomic<long> g_new_calls{0};
-void CountMalloc() {
+[[maybe_unused]] void CountMalloc() {
   if (g_counting.load(std::memory_order_relaxed)) {
     g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
     if (std::getenv("UCHILE_ABORT_ON_ALLOCATION")) std::abort();
   }
 }
-void CountNew() {
+[[maybe_unused]] void CountNew() {
   if (g_counting.load(std::memory_order_relaxed)) {
     g_new_calls.fetch_add(1, std::memory_order_relaxed);
     if (std::getenv("UCHILE_ABORT_ON_ALLOCATION")) std::abort();  // for a backtrace in gdb
