@@ -70,6 +70,11 @@ struct SimRobot {
   Inbox<uchile_msgs::joint_command_t>* commands = nullptr;
   int64_t frames = 0;
   bool on_field = true;
+  // This tick's sensor messages, made before any is sent (a send wakes every
+  // process on the bus, which would compete with the rendering for the cores).
+  uchile_msgs::joint_state_t state{};
+  uchile_msgs::camera_frame_t frame{};
+  bool frame_due = false;
 };
 
 std::string JsonString(const std::string& text) {
@@ -89,6 +94,11 @@ void ReadParams(ParamReader& reader, SimulatorParams* params) {
   reader.Read("overview_width_px", &params->overview_width_px);
   reader.Read("overview_height_px", &params->overview_height_px);
   reader.Read("overview_period_ticks", &params->overview_period_ticks);
+  reader.Read("joint_position_noise", &params->joint_position_noise);
+  reader.Read("accelerometer_noise", &params->accelerometer_noise);
+  if (!(params->joint_position_noise >= 0) || !(params->accelerometer_noise >= 0)) {
+    throw ConfigError(reader.source() + ": sensor noise must not be negative");
+  }
   for (const char* key : {"camera_period_ticks", "game_state_period_ticks", "overview_width_px",
                           "overview_height_px", "overview_period_ticks"}) {
     int value = 0;
@@ -133,8 +143,17 @@ struct Simulator::Impl {
   std::size_t camera_link = 0;
   std::unique_ptr<VideoWriter> video;
 
+  /// Uniform noise of standard deviation `sigma`, from the match's generator.
+  double Noise(double sigma) {
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1)
+    return sigma * std::sqrt(3.0) * (2 * u - 1);
+  }
+
   explicit Impl(const MatchOptions& o)
-      : options(o), config(fs::path(o.root) / "config", "", ""), rng(o.seed) {
+      : options(o), config(fs::path(o.root) / "config", "", o.scenario), rng(o.seed) {
+    if (!o.scenario.empty() && !fs::is_directory(fs::path(o.root) / "config/scenarios" / o.scenario)) {
+      throw ConfigError("--scenario " + o.scenario + ": no folder config/scenarios/" + o.scenario);
+    }
     params = LoadParams<SimulatorParams>(config, "simulator", &origins);
     field = FieldSpec::Load(fs::path(o.root) / "models/field/field_2005.yaml");
     field_description = BuildFieldDescription(field);
@@ -177,7 +196,8 @@ struct Simulator::Impl {
     clock_options.ack_timeout_ms = o.ack_timeout_ms;
     clock = std::make_unique<LockstepClock>(*bus, clock_options);
     fs::create_directories(o.output_dir);
-    recorder = std::make_unique<platform::RunRecorder>(*bus, (fs::path(o.output_dir) / "match.lcm").string());
+    recorder = std::make_unique<platform::RunRecorder>(*bus, (fs::path(o.output_dir) / "match.lcm").string(),
+                                                       o.log_camera);
 
     for (const SceneRobot& entry : scene.robots) {
       const auto id = ParseRobotName(entry.name);
@@ -200,13 +220,16 @@ struct Simulator::Impl {
                                             params.overview_height_px, 1.0 / (params.overview_period_ticks * kPeriod));
     }
     if (o.camera_dump_every > 0) fs::create_directories(fs::path(o.output_dir) / "frames");
+    fs::create_directories(fs::path(o.output_dir) / "logs");
     for (const SimRobot& robot : robots) {
       for (const char* process : {"perceptual", "engine"}) {
         process_names.push_back({robot.name, process});
-        processes.Spawn(robot.name + "/" + process,
-                        {o.bin_dir + "/" + process, "--robot", robot.name, "--model", o.model, "--lcm-url", o.lcm_url,
-                         "--config", (fs::path(o.root) / "config").string(), "--models",
-                         (fs::path(o.root) / "models").string()});
+        std::vector<std::string> argv = {o.bin_dir + "/" + process, "--robot", robot.name, "--model", o.model,
+                                         "--lcm-url", o.lcm_url, "--config", (fs::path(o.root) / "config").string(),
+                                         "--models", (fs::path(o.root) / "models").string()};
+        if (!o.scenario.empty()) argv.insert(argv.end(), {"--scenario", o.scenario});
+        processes.Spawn(robot.name + "/" + process, argv,
+                        (fs::path(o.output_dir) / "logs" / (robot.name + "_" + process + ".log")).string());
       }
     }
   }
@@ -258,8 +281,9 @@ struct Simulator::Impl {
     result->score_red = out->state.score[static_cast<std::size_t>(TeamIndex(Team::kRed))];
   }
 
-  void PublishSensors(int64_t tick, int64_t utime, std::size_t index, SimRobot& robot,
-                      uchile_msgs::joint_state_t* state, uchile_msgs::camera_frame_t* frame, RgbImage* rgb) {
+  void Sense(int64_t tick, int64_t utime, std::size_t index, SimRobot& robot, RgbImage* rgb) {
+    uchile_msgs::joint_state_t* state = &robot.state;
+    uchile_msgs::camera_frame_t* frame = &robot.frame;
     RobotSensors sensors;
     physics->ReadRobot(robot.physics, &sensors);
     state->utime = utime;
@@ -268,11 +292,13 @@ struct Simulator::Impl {
     state->velocity.resize(kNumJoints);
     state->effort.resize(kNumJoints);
     for (std::size_t j = 0; j < kNumJoints; ++j) {
-      state->position[j] = static_cast<float>(sensors.position.values[j]);
+      state->position[j] = static_cast<float>(sensors.position.values[j] + Noise(params.joint_position_noise));
       state->velocity[j] = static_cast<float>(sensors.velocity.values[j]);
       state->effort[j] = static_cast<float>(sensors.torque.values[j]);
     }
-    for (int a = 0; a < 3; ++a) state->acceleration[a] = static_cast<float>(sensors.acceleration_B[a]);
+    for (int a = 0; a < 3; ++a) {
+      state->acceleration[a] = static_cast<float>(sensors.acceleration_B[a] + Noise(params.accelerometer_noise));
+    }
     state->num_switches = static_cast<int8_t>(robot_model.switches.size());
     state->switch_pressed.assign(robot_model.switches.size(), false);
     for (std::size_t leg = 0; leg < kNumLegs && leg < robot_model.switches.size(); ++leg) {
@@ -280,12 +306,10 @@ struct Simulator::Impl {
     }
     state->num_ranges = static_cast<int8_t>(robot_model.ranges.size());
     state->range.assign(robot_model.ranges.size(), std::numeric_limits<float>::quiet_NaN());  // not simulated yet
-    bus->Publish(robot.channels.joint_state, *state);
-    clock->List(robot.name, robot.channels.joint_state);
-    clock->Serve({robot.name, "engine"});
 
     // Cameras are staggered over the camera period so each tick renders about the same.
-    if ((tick + static_cast<int64_t>(index)) % params.camera_period_ticks != 0) return;
+    robot.frame_due = (tick + static_cast<int64_t>(index)) % params.camera_period_ticks == 0;
+    if (!robot.frame_due) return;
     const auto& X_WL = physics->LinkPoses(robot.physics);
     renderer->SetVisible(robot.body, false);  // a robot does not see its own head from inside
     renderer->RenderCamera(X_WL[camera_link], robot_model.camera, rgb);
@@ -304,7 +328,14 @@ struct Simulator::Impl {
     const Eigen::Matrix3d R = sensors.X_WB.linear();
     frame->body_roll = static_cast<float>(std::atan2(R(2, 1), R(2, 2)));
     frame->body_pitch = static_cast<float>(std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))));
-    bus->Publish(robot.channels.camera, *frame);
+  }
+
+  void PublishSensors(const SimRobot& robot) {
+    bus->Publish(robot.channels.joint_state, robot.state);
+    clock->List(robot.name, robot.channels.joint_state);
+    clock->Serve({robot.name, "engine"});
+    if (!robot.frame_due) return;
+    bus->Publish(robot.channels.camera, robot.frame);
     clock->List(robot.name, robot.channels.camera);
     clock->Serve({robot.name, "perceptual"});
   }
@@ -363,8 +394,6 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
 
   MatchResult result;
   GameController::Output judged;
-  uchile_msgs::joint_state_t state{};
-  uchile_msgs::camera_frame_t frame{};
   uchile_msgs::game_state_t game_state{};
   uchile_msgs::ground_truth_t truth{};
   RgbImage rgb, overview;
@@ -384,7 +413,8 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
     s.Judge(utime, &judged, &result);
     s.renderer->SetLinkPoses(ball_body, {ball_pose()});
     for (const SimRobot& robot : s.robots) s.renderer->SetLinkPoses(robot.body, s.physics->LinkPoses(robot.physics));
-    for (std::size_t i = 0; i < s.robots.size(); ++i) s.PublishSensors(tick, utime, i, s.robots[i], &state, &frame, &rgb);
+    for (std::size_t i = 0; i < s.robots.size(); ++i) s.Sense(tick, utime, i, s.robots[i], &rgb);
+    for (const SimRobot& robot : s.robots) s.PublishSensors(robot);
     if (tick % s.params.game_state_period_ticks == 0 || !judged.events.empty()) {
       GameStateToMessage(judged.state, utime, &game_state);
       s.bus->Publish(std::string(platform::kGameStateChannel), game_state);
