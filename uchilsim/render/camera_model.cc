@@ -45,7 +45,8 @@ void ReadParams(ParamReader& reader, CameraModelParams* params) {
   if (reader.Has("blur")) {
     ParamReader& blur = reader.Child("blur");
     blur.Read("enabled", &params->blur.enabled);
-    std::string kind = params->blur.kind == CameraModelParams::Blur::Kind::kBox ? "box" : "gaussian";
+    std::string kind =
+        params->blur.kind == CameraModelParams::Blur::Kind::kBox ? "box" : "gaussian";
     blur.Read("kind", &kind);
     if (kind == "box") {
       params->blur.kind = CameraModelParams::Blur::Kind::kBox;
@@ -69,7 +70,8 @@ void ReadParams(ParamReader& reader, CameraModelParams* params) {
     std::vector<double> gains(params->color_cast.gains.begin(), params->color_cast.gains.end());
     cast.Read("gains", &gains);
     if (gains.size() != 3) {
-      throw ConfigError(cast.Where("gains") + ": expected 3 gains [R, G, B], got " + std::to_string(gains.size()));
+      throw ConfigError(cast.Where("gains") + ": expected 3 gains [R, G, B], got " +
+                        std::to_string(gains.size()));
     }
     for (std::size_t i = 0; i < 3; ++i) {
       CheckRange(cast, "gains", gains[i], 0.0, 4.0);
@@ -90,7 +92,8 @@ CameraModel::CameraModel(const CameraModelParams& params) : params_(params) {
   if (params_.blur.kind == CameraModelParams::Blur::Kind::kGaussian && r > 0) {
     const double sigma = r / 2.0;
     for (int k = -r; k <= r; ++k) {
-      kernel_[static_cast<std::size_t>(k + r)] = static_cast<float>(std::exp(-k * k / (2 * sigma * sigma)));
+      kernel_[static_cast<std::size_t>(k + r)] =
+          static_cast<float>(std::exp(-k * k / (2 * sigma * sigma)));
     }
   }
   float sum = 0;
@@ -130,8 +133,8 @@ void CameraModel::Blur(int width, int height) {
     float* out = &work_[y * row];
     std::fill(out, out + row, 0.0f);
     for (std::size_t k = 0; k < taps; ++k) {
-      const auto ys = static_cast<std::size_t>(
-          std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(y + k) - r, 0, static_cast<std::ptrdiff_t>(h) - 1));
+      const auto ys = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+          static_cast<std::ptrdiff_t>(y + k) - r, 0, static_cast<std::ptrdiff_t>(h) - 1));
       const float weight = kernel_[k];
       const float* src = &scratch_[ys * row];
       for (std::size_t i = 0; i < row; ++i) out[i] += weight * src[i];
@@ -151,8 +154,9 @@ void CameraModel::UpdateGains(int width, int height) {
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
-      const double vignette =
-          params_.vignetting.enabled ? 1.0 - params_.vignetting.strength * (dx * dx + dy * dy) / corner2 : 1.0;
+      const double vignette = params_.vignetting.enabled ? 1.0 - params_.vignetting.strength *
+                                                                     (dx * dx + dy * dy) / corner2
+                                                         : 1.0;
       for (std::size_t c = 0; c < 3; ++c) *g++ = static_cast<float>(vignette * cast[c]);
     }
   }
@@ -163,7 +167,8 @@ namespace {
 // The last pass, one loop per combination so that each vectorises:
 // out = round(clamp(in * gain + noise, 0, 255)).
 template <typename In, bool kGain, bool kNoise>
-void FinalPass(const In* in, const float* gain, const float* noise, std::uint8_t* out, std::size_t n) {
+void FinalPass(const In* in, const float* gain, const float* noise, std::uint8_t* out,
+               std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
     float v = static_cast<float>(in[i]);
     if constexpr (kGain) v *= gain[i];
@@ -178,7 +183,8 @@ void FinalPass(const In* in, const float* gain, const float* noise, std::uint8_t
 }
 
 template <typename In>
-void FinalPass(const In* in, const float* gain, const float* noise, std::uint8_t* out, std::size_t n) {
+void FinalPass(const In* in, const float* gain, const float* noise, std::uint8_t* out,
+               std::size_t n) {
   if (gain && noise) {
     FinalPass<In, true, true>(in, gain, noise, out, n);
   } else if (gain) {
@@ -212,9 +218,11 @@ void CameraModel::Apply(RgbImage* image, std::mt19937_64& rng) {
     std::size_t i = 0;
     for (; i + 5 <= n; i += 5) {
       std::uint64_t bits = rng();
-      for (std::size_t k = 0; k < 5; ++k, bits >>= 12) noise_[i + k] = sigma * normal_quantiles_[bits & 0xFFF];
+      for (std::size_t k = 0; k < 5; ++k, bits >>= 12)
+        noise_[i + k] = sigma * normal_quantiles_[bits & 0xFFF];
     }
-    for (std::uint64_t bits = rng(); i < n; ++i, bits >>= 12) noise_[i] = sigma * normal_quantiles_[bits & 0xFFF];
+    for (std::uint64_t bits = rng(); i < n; ++i, bits >>= 12)
+      noise_[i] = sigma * normal_quantiles_[bits & 0xFFF];
   }
   const float* gain = gains ? gain_.data() : nullptr;
   const float* noise_values = noise ? noise_.data() : nullptr;

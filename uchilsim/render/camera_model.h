@@ -8,7 +8,8 @@
 // Requires: an RgbImage and a random generator owned by the caller (seeded
 // explicitly; the same seed and image give the same output bit for bit).
 // Provides: the image, modified in place, in this order (optics, then sensor):
-//   1. blur         separable box (2r+1 taps) or Gaussian (sigma = r/2, 2r+1 taps) of radius r, edges clamped;
+//   1. blur         separable box (2r+1 taps) or Gaussian (sigma = r/2, 2r+1 taps) of radius r,
+//   edges clamped;
 //   2. vignetting   gain 1 - strength * (d / d_corner)^2, d the distance from the image centre;
 //   3. colour cast  per-channel gains (R, G, B), e.g. a white-balance error;
 //   4. noise        additive zero-mean Gaussian, per channel and pixel, sigma in full-scale units
@@ -70,12 +71,12 @@ class CameraModel {
   void UpdateGains(int width, int height);
 
   CameraModelParams params_;
-  std::vector<float> kernel_;                  // 2r+1 blur taps, normalised
+  std::vector<float> kernel_;                   // 2r+1 blur taps, normalised
   std::array<float, 4096> normal_quantiles_{};  // standard normal at (i + 0.5) / 4096
   std::vector<float> work_, scratch_;           // interleaved float RGB
   std::vector<float> padded_row_;               // one row with r pixels each side
   std::vector<float> noise_;                    // per sample, this frame
-  std::vector<float> gain_;                     // vignetting x colour cast per sample, for gain_size_
+  std::vector<float> gain_;  // vignetting x colour cast per sample, for gain_size_
   std::array<int, 2> gain_size_{0, 0};
 };
 

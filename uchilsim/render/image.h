@@ -25,7 +25,9 @@ struct RgbImage {
     pixels.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
   }
   std::size_t Index(int x, int y) const {
-    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
+    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+            static_cast<std::size_t>(x)) *
+           3;
   }
   const std::uint8_t* At(int x, int y) const { return &pixels[Index(x, y)]; }
   std::uint8_t* At(int x, int y) { return &pixels[Index(x, y)]; }
@@ -45,7 +47,8 @@ struct ClassImage {
   }
   ColorClass At(int x, int y) const {
     return static_cast<ColorClass>(
-        pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)]);
+        pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+               static_cast<std::size_t>(x)]);
   }
 };
 

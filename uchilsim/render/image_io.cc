@@ -12,7 +12,8 @@ namespace {
 
 // A BGR copy for OpenCV (which stores colour images as BGR).
 cv::Mat ToBgr(const RgbImage& image) {
-  const cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.pixels.data()));
+  const cv::Mat rgb(image.height, image.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(image.pixels.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   return bgr;
@@ -21,14 +22,17 @@ cv::Mat ToBgr(const RgbImage& image) {
 }  // namespace
 
 void WritePng(const RgbImage& image, const std::filesystem::path& path) {
-  if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path.string() + ": empty image");
+  if (image.width <= 0 || image.height <= 0)
+    throw std::runtime_error(path.string() + ": empty image");
   bool ok = false;
   try {
     ok = cv::imwrite(path.string(), ToBgr(image));
   } catch (const cv::Exception& e) {
     throw std::runtime_error(path.string() + ": cannot write the PNG: " + e.what());
   }
-  if (!ok) throw std::runtime_error(path.string() + ": cannot write the PNG (is the folder there and writable?)");
+  if (!ok)
+    throw std::runtime_error(path.string() +
+                             ": cannot write the PNG (is the folder there and writable?)");
 }
 
 RgbImage ReadImage(const std::filesystem::path& path) {
@@ -84,7 +88,8 @@ struct VideoWriter::Impl {
   int width = 0, height = 0;
 };
 
-VideoWriter::VideoWriter(const std::filesystem::path& path, int width_px, int height_px, double frames_per_second)
+VideoWriter::VideoWriter(const std::filesystem::path& path, int width_px, int height_px,
+                         double frames_per_second)
     : impl_(std::make_unique<Impl>()) {
   impl_->path = path.string();
   impl_->width = width_px;
@@ -94,15 +99,16 @@ VideoWriter::VideoWriter(const std::filesystem::path& path, int width_px, int he
   }
   bool opened = false;
   try {
-    opened = impl_->writer.open(impl_->path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), frames_per_second,
-                                cv::Size(width_px, height_px), true);
+    opened = impl_->writer.open(impl_->path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                                frames_per_second, cv::Size(width_px, height_px), true);
   } catch (const cv::Exception& e) {
     throw std::runtime_error(impl_->path + ": cannot open the MP4 writer: " + e.what());
   }
   if (!opened || !impl_->writer.isOpened()) {
-    throw std::runtime_error(impl_->path +
-                             ": cannot open an MP4 ('mp4v') video writer: check that the folder exists and is "
-                             "writable and that OpenCV was built with FFmpeg (cv::getBuildInformation())");
+    throw std::runtime_error(
+        impl_->path +
+        ": cannot open an MP4 ('mp4v') video writer: check that the folder exists and is "
+        "writable and that OpenCV was built with FFmpeg (cv::getBuildInformation())");
   }
 }
 
@@ -112,8 +118,8 @@ void VideoWriter::Write(const RgbImage& frame) {
   if (!impl_->writer.isOpened()) throw std::runtime_error(impl_->path + ": the video is closed");
   if (frame.width != impl_->width || frame.height != impl_->height) {
     throw std::invalid_argument(impl_->path + ": frame of " + std::to_string(frame.width) + "x" +
-                                std::to_string(frame.height) + " in a video of " + std::to_string(impl_->width) +
-                                "x" + std::to_string(impl_->height));
+                                std::to_string(frame.height) + " in a video of " +
+                                std::to_string(impl_->width) + "x" + std::to_string(impl_->height));
   }
   impl_->writer.write(ToBgr(frame));
   ++frames_;

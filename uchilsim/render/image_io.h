@@ -26,7 +26,8 @@ class VideoWriter {
   /// Opens `path` for `width_px` x `height_px` frames at `frames_per_second`;
   /// throws std::runtime_error naming the path when OpenCV cannot open it
   /// (no writable folder, or no MP4 encoder in this OpenCV build).
-  VideoWriter(const std::filesystem::path& path, int width_px, int height_px, double frames_per_second);
+  VideoWriter(const std::filesystem::path& path, int width_px, int height_px,
+              double frames_per_second);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;

@@ -52,11 +52,14 @@ struct Scene {
     const Description ers7 = LoadUrdf(root + "/models/ers7/ers7.urdf");
     for (int i = 0; i < robots; ++i) {
       const bool red = i % 2 == 0;
-      const Eigen::Isometry3d X_FB = At(-2.0 + 4.0 * i / robots, (i % 3 - 1) * 0.9, 0.2, red ? 0 : std::numbers::pi);
+      const Eigen::Isometry3d X_FB =
+          At(-2.0 + 4.0 * i / robots, (i % 3 - 1) * 0.9, 0.2, red ? 0 : std::numbers::pi);
       std::vector<Eigen::Isometry3d> X_FL;
-      for (const Link& link : ers7.links) X_FL.push_back(X_FB * LinkPose(ers7, link.name, JointArray<double>{}));
-      const BodyId id = renderer.AddBody(ers7, (red ? "red" : "blue") + std::to_string(i / 2 + 1),
-                                         red ? Eigen::Vector4d(1, 0.12, 0.12, 1) : Eigen::Vector4d(0.15, 0.3, 1, 1));
+      for (const Link& link : ers7.links)
+        X_FL.push_back(X_FB * LinkPose(ers7, link.name, JointArray<double>{}));
+      const BodyId id = renderer.AddBody(
+          ers7, (red ? "red" : "blue") + std::to_string(i / 2 + 1),
+          red ? Eigen::Vector4d(1, 0.12, 0.12, 1) : Eigen::Vector4d(0.15, 0.3, 1, 1));
       renderer.SetLinkPoses(id, X_FL);
     }
   }
@@ -105,7 +108,8 @@ using Clock = std::chrono::steady_clock;
 // worker threads, so CPU time of this thread would understate the cost).
 void Report(benchmark::State& state, Clock::time_point start, double baseline_s) {
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  const double per_frame = elapsed / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  const double per_frame =
+      elapsed / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
   state.counters["renders_per_s"] = 1 / per_frame;
   state.counters["s_per_250"] = 250 * per_frame;
   state.counters["clear_only_us"] = baseline_s * 1e6;
@@ -143,7 +147,9 @@ void BM_RobotCameraFullField(benchmark::State& state) {
   }
   Report(state, start, baseline);
   // Links in view per frame (field 1, ball 1, an ERS-7 20), after frustum culling.
-  state.counters["links_drawn"] = static_cast<double>(links_drawn) / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  state.counters["links_drawn"] =
+      static_cast<double>(links_drawn) /
+      static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
 }
 BENCHMARK(BM_RobotCameraFullField)
     ->ArgNames({"supersampling", "robots"})

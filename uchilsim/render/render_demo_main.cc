@@ -109,7 +109,8 @@ Options Parse(int argc, char** argv) {
     } else if (arg == "--overview-size") {
       const std::string size = value();
       const auto x = size.find('x');
-      if (x == std::string::npos) throw ConfigError("option --overview-size: expected WxH, got '" + size + "'");
+      if (x == std::string::npos)
+        throw ConfigError("option --overview-size: expected WxH, got '" + size + "'");
       o.overview_width = integer(size.substr(0, x));
       o.overview_height = integer(size.substr(x + 1));
     } else if (arg == "--model") {
@@ -162,7 +163,8 @@ struct PlacedRobot {
   Eigen::Isometry3d X_FB;
   std::vector<Eigen::Isometry3d> X_FL;  // per link, in Description order
 };
-PlacedRobot Place(const Description& robot, double x, double y, double yaw, const JointArray<double>& q) {
+PlacedRobot Place(const Description& robot, double x, double y, double yaw,
+                  const JointArray<double>& q) {
   std::vector<Eigen::Isometry3d> X_BL;
   double lowest = 0;
   for (const Link& link : robot.links) {
@@ -204,17 +206,21 @@ int Run(const Options& o) {
     Eigen::Vector4d tint;
     double x, y, yaw_deg;
   };
-  const Player players[] = {{"red1", red, -0.95, 0.36, -22},   {"red2", red, -1.6, -0.9, 20},
-                            {"blue1", blue, 2.5, 0.05, 180},   {"blue2", blue, 0.7, -0.55, 160},
+  const Player players[] = {{"red1", red, -0.95, 0.36, -22},
+                            {"red2", red, -1.6, -0.9, 20},
+                            {"blue1", blue, 2.5, 0.05, 180},
+                            {"blue2", blue, 0.7, -0.55, 160},
                             {"blue3", blue, 1.2, 0.9, -150}};
   const std::string urdf_folder = robot.name == "ERS-210" ? "ers210" : "ers7";
   const std::string urdf_name = robot.name == "ERS-210" ? "ers210.urdf" : "ers7.urdf";
-  const Description robot_description = LoadUrdf(o.source_root / "models" / urdf_folder / urdf_name);
+  const Description robot_description =
+      LoadUrdf(o.source_root / "models" / urdf_folder / urdf_name);
   JointArray<double> q = SafePosture(o.source_root);
   q[Joint::kHeadTilt] = -10 * kDeg;
   Eigen::Isometry3d X_FC = Eigen::Isometry3d::Identity();
   for (const Player& player : players) {
-    const PlacedRobot placed = Place(robot_description, player.x, player.y, player.yaw_deg * kDeg, q);
+    const PlacedRobot placed =
+        Place(robot_description, player.x, player.y, player.yaw_deg * kDeg, q);
     if (std::string(player.name) == "red1") {
       X_FC = placed.X_FB * LinkPose(robot_description, "camera", q);
     }
@@ -252,7 +258,8 @@ int Run(const Options& o) {
   }
   WritePng(Enlarge(image, o.scale), o.out_dir / "robot_camera.png");
   std::cout << "wrote " << (o.out_dir / "robot_camera.png").string() << " (" << robot.name << ' '
-            << robot.camera.width_px << 'x' << robot.camera.height_px << ", enlarged " << o.scale << "x)\n";
+            << robot.camera.width_px << 'x' << robot.camera.height_px << ", enlarged " << o.scale
+            << "x)\n";
   if (o.classes) {
     ClassImage classes;
     renderer.RenderClasses(X_FC, robot.camera, &classes);

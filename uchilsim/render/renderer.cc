@@ -68,8 +68,8 @@ bool ClosedAndOutward(const TriangleSoup& soup) {
     const int a = id(3 * t), b = id(3 * t + 1), c = id(3 * t + 2);
     if (a == b || b == c || c == a) continue;  // degenerate
     for (auto [from, to] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) ++edges[{from, to}];
-    const Eigen::Map<const Eigen::Vector3f> p0(&soup.positions[9 * t]), p1(&soup.positions[9 * t + 3]),
-        p2(&soup.positions[9 * t + 6]);
+    const Eigen::Map<const Eigen::Vector3f> p0(&soup.positions[9 * t]),
+        p1(&soup.positions[9 * t + 3]), p2(&soup.positions[9 * t + 6]);
     volume6 += static_cast<double>(p0.dot(p1.cross(p2)));
   }
   for (const auto& [edge, count] : edges) {
@@ -87,7 +87,9 @@ TriangleSoup TessellateBox(const Eigen::Vector3d& size, double cell) {
   TriangleSoup soup;
   const Eigen::Vector3d h = size / 2;
   std::array<int, 3> cells{};
-  for (int i = 0; i < 3; ++i) cells[static_cast<std::size_t>(i)] = std::max(1, static_cast<int>(std::ceil(size[i] / cell - 1e-9)));
+  for (int i = 0; i < 3; ++i)
+    cells[static_cast<std::size_t>(i)] =
+        std::max(1, static_cast<int>(std::ceil(size[i] / cell - 1e-9)));
   // For each axis and side: a face with outward normal +-e_axis.
   for (int axis = 0; axis < 3; ++axis) {
     for (double side : {-1.0, 1.0}) {
@@ -102,8 +104,8 @@ TriangleSoup TessellateBox(const Eigen::Vector3d& size, double cell) {
       };
       for (int iu = 0; iu < nu; ++iu) {
         for (int iv = 0; iv < nv; ++iv) {
-          const Eigen::Vector3d a = corner(iu, iv), b = corner(iu + 1, iv), c = corner(iu + 1, iv + 1),
-                                d = corner(iu, iv + 1);
+          const Eigen::Vector3d a = corner(iu, iv), b = corner(iu + 1, iv),
+                                c = corner(iu + 1, iv + 1), d = corner(iu, iv + 1);
           // e_u x e_v = e_axis: counter-clockwise in (u, v) faces +axis.
           if (side > 0) {
             soup.Flat(a, b, c);
@@ -124,11 +126,13 @@ TriangleSoup TessellateSphere(double r, int slices, int stacks) {
   auto point = [&](int i, int j) {  // i around z, j from the south pole
     const double theta = std::numbers::pi * j / stacks - std::numbers::pi / 2;
     const double phi = 2 * std::numbers::pi * i / slices;
-    return Eigen::Vector3d(std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi), std::sin(theta));
+    return Eigen::Vector3d(std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi),
+                           std::sin(theta));
   };
   for (int j = 0; j < stacks; ++j) {
     for (int i = 0; i < slices; ++i) {
-      const Eigen::Vector3d a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+      const Eigen::Vector3d a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1),
+                            d = point(i, j + 1);
       if (j > 0) {
         soup.Vertex(r * a, a);
         soup.Vertex(r * b, b);
@@ -148,10 +152,13 @@ TriangleSoup TessellateCylinder(double r, double length, int slices) {
   TriangleSoup soup;
   const double h = length / 2;
   for (int i = 0; i < slices; ++i) {
-    const double a0 = 2 * std::numbers::pi * i / slices, a1 = 2 * std::numbers::pi * (i + 1) / slices;
+    const double a0 = 2 * std::numbers::pi * i / slices,
+                 a1 = 2 * std::numbers::pi * (i + 1) / slices;
     const Eigen::Vector3d n0(std::cos(a0), std::sin(a0), 0), n1(std::cos(a1), std::sin(a1), 0);
-    const Eigen::Vector3d b0 = r * n0 - Eigen::Vector3d(0, 0, h), b1 = r * n1 - Eigen::Vector3d(0, 0, h);
-    const Eigen::Vector3d t0 = r * n0 + Eigen::Vector3d(0, 0, h), t1 = r * n1 + Eigen::Vector3d(0, 0, h);
+    const Eigen::Vector3d b0 = r * n0 - Eigen::Vector3d(0, 0, h),
+                          b1 = r * n1 - Eigen::Vector3d(0, 0, h);
+    const Eigen::Vector3d t0 = r * n0 + Eigen::Vector3d(0, 0, h),
+                          t1 = r * n1 + Eigen::Vector3d(0, 0, h);
     soup.Vertex(b0, n0);
     soup.Vertex(b1, n1);
     soup.Vertex(t1, n1);
@@ -166,9 +173,9 @@ TriangleSoup TessellateCylinder(double r, double length, int slices) {
 
 TriangleSoup LoadMesh(const std::string& file, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(file, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(
+      file, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
+                aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (scene == nullptr) {
     throw std::runtime_error(file + ": cannot read the mesh: " + importer.GetErrorString());
   }
@@ -226,7 +233,8 @@ RenderMode RenderModeFromName(const std::string& name) {
   if (name == "wireframe") return RenderMode::kWireframe;
   if (name == "bounding_boxes") return RenderMode::kBoundingBoxes;
   if (name == "points") return RenderMode::kPoints;
-  throw std::invalid_argument("render mode '" + name + "': expected solid, wireframe, bounding_boxes or points");
+  throw std::invalid_argument("render mode '" + name +
+                              "': expected solid, wireframe, bounding_boxes or points");
 }
 
 struct Renderer::Impl {
@@ -284,7 +292,8 @@ struct Renderer::Impl {
       throw std::runtime_error("Renderer: framebuffer size must be positive");
     }
     if (options.supersampling < 1 || options.supersampling > 4) {
-      throw std::runtime_error("Renderer: supersampling must be 1 to 4, got " + std::to_string(options.supersampling));
+      throw std::runtime_error("Renderer: supersampling must be 1 to 4, got " +
+                               std::to_string(options.supersampling));
     }
     if (!(options.box_cell > 0)) throw std::runtime_error("Renderer: box_cell must be positive");
     context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
@@ -309,8 +318,10 @@ struct Renderer::Impl {
     if (w > buffer_width || h > buffer_height) {
       buffer_width = std::max(w, buffer_width);
       buffer_height = std::max(h, buffer_height);
-      buffer.assign(static_cast<std::size_t>(buffer_width) * static_cast<std::size_t>(buffer_height) * 4, 0);
-      if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, buffer_width, buffer_height)) {
+      buffer.assign(
+          static_cast<std::size_t>(buffer_width) * static_cast<std::size_t>(buffer_height) * 4, 0);
+      if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, buffer_width,
+                             buffer_height)) {
         throw std::runtime_error("Renderer: OSMesaMakeCurrent failed");
       }
     } else {
@@ -335,7 +346,8 @@ struct Renderer::Impl {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glEnable(GL_COLOR_MATERIAL);
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-    const GLfloat a = static_cast<GLfloat>(options.ambient), d = static_cast<GLfloat>(options.diffuse);
+    const GLfloat a = static_cast<GLfloat>(options.ambient),
+                  d = static_cast<GLfloat>(options.diffuse);
     const GLfloat ambient[4] = {a, a, a, 1}, diffuse[4] = {d, d, d, 1}, none[4] = {0, 0, 0, 1};
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);  // on only while open meshes are drawn
@@ -369,10 +381,18 @@ struct Renderer::Impl {
     if (auto it = geometries.find(key); it != geometries.end()) return it->second;
     TriangleSoup soup;
     switch (g.type) {
-      case Geometry::Type::kBox: soup = TessellateBox(g.box_size, options.box_cell); break;
-      case Geometry::Type::kSphere: soup = TessellateSphere(g.radius, options.sphere_slices, options.sphere_stacks); break;
-      case Geometry::Type::kCylinder: soup = TessellateCylinder(g.radius, g.length, options.cylinder_slices); break;
-      case Geometry::Type::kMesh: soup = LoadMesh(g.mesh_file, g.mesh_scale); break;
+      case Geometry::Type::kBox:
+        soup = TessellateBox(g.box_size, options.box_cell);
+        break;
+      case Geometry::Type::kSphere:
+        soup = TessellateSphere(g.radius, options.sphere_slices, options.sphere_stacks);
+        break;
+      case Geometry::Type::kCylinder:
+        soup = TessellateCylinder(g.radius, g.length, options.cylinder_slices);
+        break;
+      case Geometry::Type::kMesh:
+        soup = LoadMesh(g.mesh_file, g.mesh_scale);
+        break;
     }
     GeometryData out;
     out.closed = soup.closed;
@@ -383,9 +403,11 @@ struct Renderer::Impl {
     // transformed and lit once per draw.
     std::map<std::array<float, 6>, std::uint32_t> index_of;
     for (std::size_t i = 0; i < soup.positions.size(); i += 3) {
-      const std::array<float, 6> vertex{soup.positions[i], soup.positions[i + 1], soup.positions[i + 2],
-                                        soup.normals[i],   soup.normals[i + 1],   soup.normals[i + 2]};
-      const auto [it, added] = index_of.emplace(vertex, static_cast<std::uint32_t>(out.positions.size()));
+      const std::array<float, 6> vertex{soup.positions[i],     soup.positions[i + 1],
+                                        soup.positions[i + 2], soup.normals[i],
+                                        soup.normals[i + 1],   soup.normals[i + 2]};
+      const auto [it, added] =
+          index_of.emplace(vertex, static_cast<std::uint32_t>(out.positions.size()));
       if (added) {
         out.positions.emplace_back(vertex[0], vertex[1], vertex[2]);
         out.normals.emplace_back(vertex[3], vertex[4], vertex[5]);
@@ -398,7 +420,8 @@ struct Renderer::Impl {
     const Eigen::Vector3d& lo = soup.min;
     const Eigen::Vector3d& hi = soup.max;
     auto corner = [&](int bits) {
-      return Eigen::Vector3d((bits & 1) ? hi.x() : lo.x(), (bits & 2) ? hi.y() : lo.y(), (bits & 4) ? hi.z() : lo.z());
+      return Eigen::Vector3d((bits & 1) ? hi.x() : lo.x(), (bits & 2) ? hi.y() : lo.y(),
+                             (bits & 4) ? hi.z() : lo.z());
     };
     for (int a = 0; a < 8; ++a) {
       for (int bit : {1, 2, 4}) {
@@ -420,7 +443,8 @@ struct Renderer::Impl {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> closed_indices, open_indices;
     std::vector<Eigen::Vector3d> corners_L;
-    for (const Visual& v : visuals) GeometryFor(v.geometry);  // makes display lists: not inside another
+    for (const Visual& v : visuals)
+      GeometryFor(v.geometry);  // makes display lists: not inside another
     link.boxes = NewList();
     glNewList(link.boxes, GL_COMPILE);
     for (const Visual& v : visuals) {
@@ -445,7 +469,8 @@ struct Renderer::Impl {
       std::vector<std::uint32_t>& indices = g.closed ? closed_indices : open_indices;
       for (std::uint32_t index : g.indices) indices.push_back(base + index);
       for (int bits = 0; bits < 8; ++bits) {
-        const Eigen::Vector3d p_G((bits & 1) ? g.max.x() : g.min.x(), (bits & 2) ? g.max.y() : g.min.y(),
+        const Eigen::Vector3d p_G((bits & 1) ? g.max.x() : g.min.x(),
+                                  (bits & 2) ? g.max.y() : g.min.y(),
                                   (bits & 4) ? g.max.z() : g.min.z());
         corners_L.push_back(v.X_LG * p_G);
       }
@@ -461,8 +486,8 @@ struct Renderer::Impl {
     link.open_indices = static_cast<GLsizei>(open_indices.size());
     closed_indices.insert(closed_indices.end(), open_indices.begin(), open_indices.end());
     link.vertices = NewBuffer(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data());
-    link.indices =
-        NewBuffer(GL_ELEMENT_ARRAY_BUFFER, closed_indices.size() * sizeof(std::uint32_t), closed_indices.data());
+    link.indices = NewBuffer(GL_ELEMENT_ARRAY_BUFFER, closed_indices.size() * sizeof(std::uint32_t),
+                             closed_indices.data());
     Eigen::Vector3d lo = corners_L[0], hi = corners_L[0];
     for (const Eigen::Vector3d& p : corners_L) {
       lo = lo.cwiseMin(p);
@@ -470,7 +495,8 @@ struct Renderer::Impl {
     }
     link.p_LCentre = (lo + hi) / 2;
     link.radius = 0;
-    for (const Eigen::Vector3d& p : corners_L) link.radius = std::max(link.radius, (p - link.p_LCentre).norm());
+    for (const Eigen::Vector3d& p : corners_L)
+      link.radius = std::max(link.radius, (p - link.p_LCentre).norm());
     return link;
   }
 
@@ -478,7 +504,8 @@ struct Renderer::Impl {
                  const std::optional<Eigen::Vector4d>& tint) {
     for (const Body& body : bodies) {
       if (body.name == instance_name) {
-        throw std::invalid_argument("Renderer::AddBody: a body named '" + instance_name + "' exists already");
+        throw std::invalid_argument("Renderer::AddBody: a body named '" + instance_name +
+                                    "' exists already");
       }
     }
     MakeCurrent();
@@ -510,7 +537,8 @@ struct Renderer::Impl {
     if (camera.width_px <= 0 || camera.height_px <= 0 || !(camera.horizontal_fov > 0) ||
         !(camera.horizontal_fov < std::numbers::pi) || !(camera.vertical_fov > 0) ||
         !(camera.vertical_fov < std::numbers::pi)) {
-      throw std::invalid_argument("Renderer: the camera spec needs a positive size and fields of view in (0, pi)");
+      throw std::invalid_argument(
+          "Renderer: the camera spec needs a positive size and fields of view in (0, pi)");
     }
   }
 
@@ -519,7 +547,8 @@ struct Renderer::Impl {
     Bind(camera.width_px, camera.height_px);
     glViewport(0, 0, camera.width_px, camera.height_px);
     glScissor(0, 0, camera.width_px, camera.height_px);
-    glClearColor(static_cast<GLfloat>(clear[0]), static_cast<GLfloat>(clear[1]), static_cast<GLfloat>(clear[2]), 1);
+    glClearColor(static_cast<GLfloat>(clear[0]), static_cast<GLfloat>(clear[1]),
+                 static_cast<GLfloat>(clear[2]), 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
@@ -527,7 +556,8 @@ struct Renderer::Impl {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     const double near = options.near_clip;
-    const double tx = near * std::tan(camera.horizontal_fov / 2), ty = near * std::tan(camera.vertical_fov / 2);
+    const double tx = near * std::tan(camera.horizontal_fov / 2),
+                 ty = near * std::tan(camera.vertical_fov / 2);
     glFrustum(-tx, tx, -ty, ty, near, options.far_clip);
     // OpenGL eye frame E: +x right, +y up, -z forward; C: +x right, +y down, +z forward.
     glMatrixMode(GL_MODELVIEW);
@@ -548,7 +578,9 @@ struct Renderer::Impl {
       glDisable(GL_LIGHTING);
       glShadeModel(GL_FLAT);
     }
-    glPolygonMode(GL_FRONT_AND_BACK, pass == Pass::kWireframe ? GL_LINE : pass == Pass::kPoints ? GL_POINT : GL_FILL);
+    glPolygonMode(GL_FRONT_AND_BACK, pass == Pass::kWireframe ? GL_LINE
+                                     : pass == Pass::kPoints  ? GL_POINT
+                                                              : GL_FILL);
     // State changes make Mesa revalidate: culling is set once per pass, and
     // changed only around open meshes.
     const bool cull = pass == Pass::kLit || pass == Pass::kClasses;
@@ -608,8 +640,9 @@ struct Renderer::Impl {
           if (link.open_indices > 0) {  // open meshes: not culled, lit from both sides
             glDisable(GL_CULL_FACE);
             if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-            glDrawElements(GL_TRIANGLES, link.open_indices, GL_UNSIGNED_INT,
-                           offset(static_cast<std::size_t>(link.closed_indices) * sizeof(std::uint32_t)));
+            glDrawElements(
+                GL_TRIANGLES, link.open_indices, GL_UNSIGNED_INT,
+                offset(static_cast<std::size_t>(link.closed_indices) * sizeof(std::uint32_t)));
             if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
             if (cull) glEnable(GL_CULL_FACE);
           }
@@ -631,7 +664,8 @@ struct Renderer::Impl {
     glReadPixels(0, 0, w, h, format, GL_UNSIGNED_BYTE, out);
     const std::size_t row = static_cast<std::size_t>(w) * channels;
     for (int y = 0; y < h / 2; ++y) {
-      std::swap_ranges(out + static_cast<std::size_t>(y) * row, out + static_cast<std::size_t>(y + 1) * row,
+      std::swap_ranges(out + static_cast<std::size_t>(y) * row,
+                       out + static_cast<std::size_t>(y + 1) * row,
                        out + static_cast<std::size_t>(h - 1 - y) * row);
     }
   }
@@ -648,8 +682,9 @@ BodyId Renderer::AddBody(const Description& description, const std::string& inst
 void Renderer::SetLinkPoses(BodyId body, const std::vector<Eigen::Isometry3d>& X_FL) {
   Impl::Body& b = impl_->At(body);
   if (X_FL.size() != b.X_FL.size()) {
-    throw std::invalid_argument("Renderer::SetLinkPoses(" + b.name + "): " + std::to_string(X_FL.size()) +
-                                " poses for " + std::to_string(b.X_FL.size()) + " links");
+    throw std::invalid_argument("Renderer::SetLinkPoses(" + b.name +
+                                "): " + std::to_string(X_FL.size()) + " poses for " +
+                                std::to_string(b.X_FL.size()) + " links");
   }
   std::copy(X_FL.begin(), X_FL.end(), b.X_FL.begin());
 }
@@ -663,8 +698,8 @@ std::optional<BodyId> Renderer::FindBody(const std::string& instance_name) const
   return std::nullopt;
 }
 
-void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, RgbImage* image,
-                            RenderMode mode) {
+void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& camera,
+                            RgbImage* image, RenderMode mode) {
   Impl::CheckCamera(camera);
   const int s = impl_->options.supersampling;
   CameraSpec rendered = camera;  // same fields of view, s times the pixels
@@ -686,7 +721,8 @@ void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& cam
   }
   // Box filter of s x s samples per pixel, rounded to nearest.
   std::vector<std::uint8_t>& samples = impl_->samples;
-  samples.resize(static_cast<std::size_t>(rendered.width_px) * static_cast<std::size_t>(rendered.height_px) * 3);
+  samples.resize(static_cast<std::size_t>(rendered.width_px) *
+                 static_cast<std::size_t>(rendered.height_px) * 3);
   Impl::ReadBack(rendered.width_px, rendered.height_px, GL_RGB, 3, samples.data());
   const auto big_row = static_cast<std::size_t>(rendered.width_px) * 3;
   const auto us = static_cast<std::size_t>(s);
@@ -695,8 +731,8 @@ void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& cam
     for (int x = 0; x < camera.width_px; ++x) {
       unsigned sum[3] = {0, 0, 0};
       for (std::size_t dy = 0; dy < us; ++dy) {
-        const std::uint8_t* p =
-            &samples[(static_cast<std::size_t>(y) * us + dy) * big_row + static_cast<std::size_t>(x) * us * 3];
+        const std::uint8_t* p = &samples[(static_cast<std::size_t>(y) * us + dy) * big_row +
+                                         static_cast<std::size_t>(x) * us * 3];
         for (std::size_t dx = 0; dx < us; ++dx, p += 3) {
           sum[0] += p[0];
           sum[1] += p[1];
@@ -709,7 +745,8 @@ void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& cam
   }
 }
 
-void Renderer::RenderClasses(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, ClassImage* image) {
+void Renderer::RenderClasses(const Eigen::Isometry3d& X_FC, const CameraSpec& camera,
+                             ClassImage* image) {
   Impl::CheckCamera(camera);
   impl_->Begin(camera, Eigen::Vector3d::Zero());
   impl_->Draw(X_FC, camera, Impl::Pass::kClasses);

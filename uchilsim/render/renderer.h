@@ -61,8 +61,9 @@
 //     renderer.SetVisible(blue1, false);                  // optional: its own body out of its view
 //     renderer.RenderCamera(X_FC, model.camera, &rgb);    // X_FC = X_FL[camera link]
 //     camera_model.Apply(&rgb, rng);
-//     RgbToYuvPlanar(rgb, &frame);                        // + utime, joints, exposure: the caller's
-//     renderer.RenderClasses(X_FC, model.camera, &classes);  // only when ground truth is wanted
+//     RgbToYuvPlanar(rgb, &frame);                        // + utime, joints, exposure: the
+//     caller's renderer.RenderClasses(X_FC, model.camera, &classes);  // only when ground truth is
+//     wanted
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -87,7 +88,7 @@ enum class RenderMode {
 RenderMode RenderModeFromName(const std::string& name);
 
 struct RendererOptions {
-  int width_px = 208;   ///< initial framebuffer size; grows when a larger camera is rendered
+  int width_px = 208;  ///< initial framebuffer size; grows when a larger camera is rendered
   int height_px = 160;
   Eigen::Vector3d toward_light_F{0.25, 0.35, 1.0};   ///< direction toward the light (any length)
   double ambient = 0.55;                             ///< global ambient intensity, 0..1
@@ -97,7 +98,8 @@ struct RendererOptions {
   double far_clip = 100.0;                           ///< [m]
   int sphere_slices = 32, sphere_stacks = 16;        ///< tessellation
   int cylinder_slices = 32;
-  double box_cell = 0.25;  ///< [m] box faces are grids of cells at most this long (wireframe, points)
+  double box_cell =
+      0.25;  ///< [m] box faces are grids of cells at most this long (wireframe, points)
   /// Robot and overview camera images (not class images) are rendered at this
   /// many times the resolution and box-filtered down (anti-aliasing of thin,
   /// distant lines); 1 renders at the camera's resolution.
@@ -140,11 +142,11 @@ class Renderer {
   void RenderClearOnly(const CameraSpec& camera, RgbImage* image);
 
   struct Stats {
-    long triangles = 0;        ///< uploaded so far (shared geometry counted once)
-    int geometries = 0;        ///< distinct geometries uploaded
-    int open_geometries = 0;   ///< of which open meshes (drawn two-sided, not culled)
-    int links_drawn = 0;       ///< by the last Render* call, after frustum culling
-    int links_culled = 0;      ///< skipped by it: their bounding sphere is outside the view
+    long triangles = 0;       ///< uploaded so far (shared geometry counted once)
+    int geometries = 0;       ///< distinct geometries uploaded
+    int open_geometries = 0;  ///< of which open meshes (drawn two-sided, not culled)
+    int links_drawn = 0;      ///< by the last Render* call, after frustum culling
+    int links_culled = 0;     ///< skipped by it: their bounding sphere is outside the view
   };
   Stats GetStats() const;
 

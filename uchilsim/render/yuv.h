@@ -33,7 +33,8 @@ constexpr Ycbcr RgbToYcbcr(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) {
   const std::int32_t y = (19595 * r + 38470 * g + 7471 * b + kHalf) >> 16;
   const std::int32_t cb = (-11058 * r - 21710 * g + 32768 * b + kOffset + kHalf) >> 16;
   const std::int32_t cr = (32768 * r - 27439 * g - 5329 * b + kOffset + kHalf) >> 16;
-  return {static_cast<std::uint8_t>(std::clamp(y, 0, 255)), static_cast<std::uint8_t>(std::clamp(cb, 0, 255)),
+  return {static_cast<std::uint8_t>(std::clamp(y, 0, 255)),
+          static_cast<std::uint8_t>(std::clamp(cb, 0, 255)),
           static_cast<std::uint8_t>(std::clamp(cr, 0, 255))};
 }
 

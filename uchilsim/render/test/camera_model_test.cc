@@ -97,7 +97,8 @@ TEST(CameraModel, VignettingDarkensTheCornersAndNotTheCentre) {
   std::mt19937_64 rng(1);
   model.Apply(&image, rng);
   EXPECT_NEAR(image.At(104, 80)[0], 200, 1);
-  EXPECT_NEAR(image.At(0, 0)[1], 200 * 0.6, 2);  // at the corner pixel's centre, slightly inside the corner
+  EXPECT_NEAR(image.At(0, 0)[1], 200 * 0.6,
+              2);  // at the corner pixel's centre, slightly inside the corner
   EXPECT_NEAR(image.At(207, 159)[2], 200 * 0.6, 2);
   EXPECT_GT(image.At(0, 80)[0], image.At(0, 0)[0]);
 }
@@ -116,7 +117,8 @@ TEST(CameraModel, ColourCastScalesEachChannel) {
 }
 
 TEST(CameraModel, BlurSpreadsAnEdgeAndKeepsFlatAreas) {
-  for (const auto kind : {CameraModelParams::Blur::Kind::kBox, CameraModelParams::Blur::Kind::kGaussian}) {
+  for (const auto kind :
+       {CameraModelParams::Blur::Kind::kBox, CameraModelParams::Blur::Kind::kGaussian}) {
     CameraModelParams p = CameraModelParams::Identity();
     p.blur.enabled = true;
     p.blur.kind = kind;
@@ -128,9 +130,9 @@ TEST(CameraModel, BlurSpreadsAnEdgeAndKeepsFlatAreas) {
     }
     std::mt19937_64 rng(1);
     model.Apply(&image, rng);
-    EXPECT_EQ(image.At(5, 10)[0], 0);      // flat areas stay
+    EXPECT_EQ(image.At(5, 10)[0], 0);  // flat areas stay
     EXPECT_EQ(image.At(35, 10)[0], 250);
-    EXPECT_GT(image.At(19, 10)[0], 0);     // the edge spreads
+    EXPECT_GT(image.At(19, 10)[0], 0);  // the edge spreads
     EXPECT_LT(image.At(20, 10)[0], 250);
     EXPECT_EQ(image.At(19, 10)[0] + image.At(20, 10)[0], 250);  // symmetric kernel
     if (kind == CameraModelParams::Blur::Kind::kBox) {

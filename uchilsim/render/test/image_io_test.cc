@@ -12,7 +12,8 @@ class ImageIoTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("uchile_image_io_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("uchile_image_io_test_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -78,7 +79,8 @@ TEST_F(ImageIoTest, VideoThatCannotOpenThrowsAClearError) {
 TEST(ClassImageToRgb, PaintsEachClassInItsColour) {
   ClassImage classes;
   classes.Resize(2, 1);
-  classes.pixels = {static_cast<std::uint8_t>(ColorClass::kBackground), static_cast<std::uint8_t>(ColorClass::kOrange)};
+  classes.pixels = {static_cast<std::uint8_t>(ColorClass::kBackground),
+                    static_cast<std::uint8_t>(ColorClass::kOrange)};
   const RgbImage rgb = ClassImageToRgb(classes);
   EXPECT_EQ(rgb.At(0, 0)[0], 0);
   EXPECT_GT(rgb.At(1, 0)[0], 200);

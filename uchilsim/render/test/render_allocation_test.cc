@@ -76,7 +76,8 @@ TEST(RenderAllocations, ARobotCameraFrameAllocatesNothingOnceWarm) {
     X_FBall.translation() = Eigen::Vector3d(0.8 + 0.01 * i, 0.1, spec.ball_radius);
     ball_pose[0] = X_FBall;
     renderer.SetLinkPoses(ball, ball_pose);
-    for (std::size_t l = 0; l < X_FL.size(); ++l) X_FL[l].translation() = Eigen::Vector3d(1.2, -0.2 + 0.01 * i, 0.2);
+    for (std::size_t l = 0; l < X_FL.size(); ++l)
+      X_FL[l].translation() = Eigen::Vector3d(1.2, -0.2 + 0.01 * i, 0.2);
     renderer.SetLinkPoses(robot, X_FL);
     const Eigen::Isometry3d X_FC = LookAt({0, 0, 0.25}, {1, 0.01 * i, 0});
     renderer.RenderCamera(X_FC, camera, &rgb);

@@ -18,7 +18,8 @@ namespace uchile::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-const std::filesystem::path kFieldFile = std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/field/field_2005.yaml";
+const std::filesystem::path kFieldFile =
+    std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/field/field_2005.yaml";
 
 CameraSpec Ers7Camera() {  // robot-and-field-data.md §1.7
   CameraSpec c;
@@ -52,11 +53,13 @@ Eigen::Isometry3d CameraAt(const Eigen::Vector3d& p_FEye, const Eigen::Vector3d&
 }
 
 // The pinhole projection of p_F, in pixel units (the image centre at W/2, H/2).
-Eigen::Vector2d Project(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, const Eigen::Vector3d& p_F) {
+Eigen::Vector2d Project(const Eigen::Isometry3d& X_FC, const CameraSpec& camera,
+                        const Eigen::Vector3d& p_F) {
   const Eigen::Vector3d p_C = X_FC.inverse() * p_F;
   const double fx = camera.width_px / 2.0 / std::tan(camera.horizontal_fov / 2);
   const double fy = camera.height_px / 2.0 / std::tan(camera.vertical_fov / 2);
-  return {camera.width_px / 2.0 + fx * p_C.x() / p_C.z(), camera.height_px / 2.0 + fy * p_C.y() / p_C.z()};
+  return {camera.width_px / 2.0 + fx * p_C.x() / p_C.z(),
+          camera.height_px / 2.0 + fy * p_C.y() / p_C.z()};
 }
 
 Eigen::Isometry3d Translation(double x, double y, double z) {
@@ -102,16 +105,16 @@ struct BallCase {
 
 TEST_F(RendererTest, BallCentreLandsWithinOnePixelOfThePinholeProjection) {
   const BallCase cases[] = {
-      {{0, 0, 0.25}, {1, 0, 0}, {1.0, 0.0}, false},          // straight ahead
-      {{0, 0, 0.25}, {1, 0.1, 0.05}, {0.9, 0.35}, false},    // left of centre
-      {{-1, 0.5, 0.20}, {0, 0, 0}, {-0.2, -0.1}, false},     // off-axis, below centre
+      {{0, 0, 0.25}, {1, 0, 0}, {1.0, 0.0}, false},        // straight ahead
+      {{0, 0, 0.25}, {1, 0.1, 0.05}, {0.9, 0.35}, false},  // left of centre
+      {{-1, 0.5, 0.20}, {0, 0, 0}, {-0.2, -0.1}, false},   // off-axis, below centre
       {{0.5, -1.0, 0.30}, {1.5, 0, 0.1}, {1.6, -0.5}, false},
-      {{0, 0, 0.25}, {1, -0.2, 0}, {1.2, -0.05}, true},      // ERS-210 camera
+      {{0, 0, 0.25}, {1, -0.2, 0}, {1.2, -0.05}, true},  // ERS-210 camera
       {{2.0, 1.0, 0.22}, {2.5, 0, 0}, {2.45, 0.3}, true},
   };
   for (const BallCase& c : cases) {
-    SCOPED_TRACE("eye " + std::to_string(c.p_FEye.x()) + " " + std::to_string(c.p_FEye.y()) + ", ball " +
-                 std::to_string(c.ball_xy.x()) + " " + std::to_string(c.ball_xy.y()));
+    SCOPED_TRACE("eye " + std::to_string(c.p_FEye.x()) + " " + std::to_string(c.p_FEye.y()) +
+                 ", ball " + std::to_string(c.ball_xy.x()) + " " + std::to_string(c.ball_xy.y()));
     const CameraSpec camera = c.ers210 ? Ers210Camera() : Ers7Camera();
     const Eigen::Isometry3d X_FC = CameraAt(c.p_FEye, c.p_FLookAt);
     PlaceBall(c.ball_xy.x(), c.ball_xy.y());
@@ -137,8 +140,8 @@ TEST_F(RendererTest, BallCentreLandsWithinOnePixelOfThePinholeProjection) {
       }
     }
     ASSERT_GT(count, 20);
-    EXPECT_LT((sum / count - expected).norm(), 1.0) << "class centroid " << (sum / count).transpose()
-                                                    << " expected " << expected.transpose();
+    EXPECT_LT((sum / count - expected).norm(), 1.0)
+        << "class centroid " << (sum / count).transpose() << " expected " << expected.transpose();
 
     RgbImage rgb;
     renderer_.RenderCamera(X_FC, camera, &rgb);
@@ -154,7 +157,8 @@ TEST_F(RendererTest, BallCentreLandsWithinOnePixelOfThePinholeProjection) {
     }
     ASSERT_GT(orange, 20);
     EXPECT_NEAR(orange, count, 0.1 * count);  // the same disc, lit
-    EXPECT_LT((sum / orange - expected).norm(), 1.0) << "orange centroid " << (sum / orange).transpose();
+    EXPECT_LT((sum / orange - expected).norm(), 1.0)
+        << "orange centroid " << (sum / orange).transpose();
   }
 }
 
@@ -171,17 +175,40 @@ TEST_F(RendererTest, CarpetLineGoalsAndBeaconBandsHaveTheirColours) {
   const Patch patches[] = {
       {"carpet", {0.5, 0.8, 0.25}, {1.2, 0.95, 0}, ColorClass::kGreen, "carpet"},
       {"halfway line", {-0.3, 0.9, 0.6}, {0, 0.9, 0.001}, ColorClass::kWhite, "halfway_line"},
-      {"yellow goal back wall", {-1.8, 0, 0.2}, {-3.0, 0.1, 0.15}, ColorClass::kYellow, "yellow_goal_back"},
-      {"sky-blue goal back wall", {1.8, 0, 0.2}, {3.0, -0.1, 0.15}, ColorClass::kCyan, "cyan_goal_back"},
-      {"sky-blue end left beacon, top band", {0.5, 1.0, 0.3}, {1.35, 1.95, 0.35}, ColorClass::kCyan,
+      {"yellow goal back wall",
+       {-1.8, 0, 0.2},
+       {-3.0, 0.1, 0.15},
+       ColorClass::kYellow,
+       "yellow_goal_back"},
+      {"sky-blue goal back wall",
+       {1.8, 0, 0.2},
+       {3.0, -0.1, 0.15},
+       ColorClass::kCyan,
+       "cyan_goal_back"},
+      {"sky-blue end left beacon, top band",
+       {0.5, 1.0, 0.3},
+       {1.35, 1.95, 0.35},
+       ColorClass::kCyan,
        "beacon_cyan_over_pink_skyblue_end_top"},
-      {"sky-blue end left beacon, bottom band", {0.5, 1.0, 0.3}, {1.35, 1.95, 0.25}, ColorClass::kPink,
+      {"sky-blue end left beacon, bottom band",
+       {0.5, 1.0, 0.3},
+       {1.35, 1.95, 0.25},
+       ColorClass::kPink,
        "beacon_cyan_over_pink_skyblue_end_bottom"},
-      {"yellow end right beacon, top band", {-0.4, -1.0, 0.3}, {-1.35, -1.95, 0.35}, ColorClass::kPink,
+      {"yellow end right beacon, top band",
+       {-0.4, -1.0, 0.3},
+       {-1.35, -1.95, 0.35},
+       ColorClass::kPink,
        "beacon_pink_over_yellow_yellow_end_top"},
-      {"yellow end right beacon, bottom band", {-0.4, -1.0, 0.3}, {-1.35, -1.95, 0.25}, ColorClass::kYellow,
+      {"yellow end right beacon, bottom band",
+       {-0.4, -1.0, 0.3},
+       {-1.35, -1.95, 0.25},
+       ColorClass::kYellow,
        "beacon_pink_over_yellow_yellow_end_bottom"},
-      {"beacon base", {-0.4, -1.0, 0.3}, {-1.35, -1.95, 0.10}, ColorClass::kWhite,
+      {"beacon base",
+       {-0.4, -1.0, 0.3},
+       {-1.35, -1.95, 0.10},
+       ColorClass::kWhite,
        "beacon_pink_over_yellow_yellow_end_base"},
   };
   PlaceBall(0, -1.2);  // out of every view
@@ -198,13 +225,15 @@ TEST_F(RendererTest, CarpetLineGoalsAndBeaconBandsHaveTheirColours) {
     const Eigen::Vector3d colour = FindVisual(patch.visual).rgba.head<3>();
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        EXPECT_EQ(classes.At(u + dx, v + dy), patch.expected_class) << "at " << u + dx << ", " << v + dy;
+        EXPECT_EQ(classes.At(u + dx, v + dy), patch.expected_class)
+            << "at " << u + dx << ", " << v + dy;
         const std::uint8_t* p = rgb.At(u + dx, v + dy);
         const Eigen::Vector3d seen(p[0] / 255.0, p[1] / 255.0, p[2] / 255.0);
         const double k = seen.dot(colour) / colour.dot(colour);  // brightness factor
         EXPECT_GT(k, 0.5) << seen.transpose();
         EXPECT_LT(k, 1.05) << seen.transpose();
-        EXPECT_LT((seen - k * colour).cwiseAbs().maxCoeff(), 0.02) << seen.transpose() << " vs " << colour.transpose();
+        EXPECT_LT((seen - k * colour).cwiseAbs().maxCoeff(), 0.02)
+            << seen.transpose() << " vs " << colour.transpose();
       }
     }
   }
@@ -228,7 +257,8 @@ TEST_F(RendererTest, BeyondTheCarpetIsDarkGreyBackgroundOfClassZero) {
   renderer_.RenderCamera(X_FC, Ers7Camera(), &rgb);
   ClassImage classes;
   renderer_.RenderClasses(X_FC, Ers7Camera(), &classes);
-  const std::uint8_t grey = static_cast<std::uint8_t>(std::lround(255 * RendererOptions{}.background_rgb.x()));
+  const std::uint8_t grey =
+      static_cast<std::uint8_t>(std::lround(255 * RendererOptions{}.background_rgb.x()));
   const std::uint8_t* p = rgb.At(20, 10);
   EXPECT_EQ(p[0], grey);
   EXPECT_EQ(p[1], grey);
@@ -246,7 +276,8 @@ TEST_F(RendererTest, HiddenBodyIsNotDrawn) {
   EXPECT_EQ(classes.At(uv.x(), uv.y()), ColorClass::kOrange);
   renderer_.SetVisible(ball_, false);
   renderer_.RenderClasses(X_FC, Ers7Camera(), &classes);
-  EXPECT_EQ(std::count(classes.pixels.begin(), classes.pixels.end(), static_cast<std::uint8_t>(ColorClass::kOrange)),
+  EXPECT_EQ(std::count(classes.pixels.begin(), classes.pixels.end(),
+                       static_cast<std::uint8_t>(ColorClass::kOrange)),
             0);
 }
 
@@ -254,8 +285,8 @@ TEST_F(RendererTest, RenderModesGiveDifferentNonEmptyImages) {
   PlaceBall(0.5, 0.3);
   const CameraSpec overview = OverviewCamera(320, 240, 60 * kDeg);
   const Eigen::Isometry3d X_FC = LookAt({0, -4.5, 3.5}, {0, 0, 0});
-  const RenderMode modes[] = {RenderMode::kSolid, RenderMode::kWireframe, RenderMode::kBoundingBoxes,
-                              RenderMode::kPoints};
+  const RenderMode modes[] = {RenderMode::kSolid, RenderMode::kWireframe,
+                              RenderMode::kBoundingBoxes, RenderMode::kPoints};
   std::vector<RgbImage> images;
   RgbImage background;
   renderer_.RenderClearOnly(overview, &background);
@@ -326,7 +357,7 @@ TEST_F(RendererTest, SupersamplingKeepsTheGeometryAndFlatColours) {
   supersampled.RenderCamera(X_FC, camera, &smooth);
   ASSERT_EQ(smooth.width, camera.width_px);
   ASSERT_EQ(smooth.height, camera.height_px);
-  EXPECT_NE(smooth.pixels, plain.pixels);  // edges are averaged
+  EXPECT_NE(smooth.pixels, plain.pixels);      // edges are averaged
   const std::uint8_t* a = plain.At(104, 150);  // carpet, away from any edge
   const std::uint8_t* b = smooth.At(104, 150);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 1);
@@ -393,7 +424,8 @@ TEST(LookAt, GivesTheOpticalFrameRightIsXDownIsYForwardIsZ) {
   EXPECT_TRUE(X_FC.linear().col(0).isApprox(Eigen::Vector3d(0, -1, 0)));  // right of +x is -y
   EXPECT_TRUE(X_FC.linear().col(1).isApprox(Eigen::Vector3d(0, 0, -1)));  // down
   EXPECT_TRUE(X_FC.translation().isApprox(Eigen::Vector3d(0, 0, 1)));
-  const Eigen::Isometry3d X_FDown = LookAt({0, 0, 3}, {0, 0, 0});  // straight down: still a rotation
+  const Eigen::Isometry3d X_FDown =
+      LookAt({0, 0, 3}, {0, 0, 0});  // straight down: still a rotation
   EXPECT_NEAR(X_FDown.linear().determinant(), 1.0, 1e-12);
 }
 
@@ -406,9 +438,10 @@ TEST(OverviewCamera, KeepsPixelsSquare) {
 class MeshTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("uchile_render_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        std::filesystem::temp_directory_path() /
+        ("uchile_render_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
     std::ofstream obj(dir_ / "cube.obj");
     obj << "# unit cube, centred\n"
@@ -496,24 +529,30 @@ TEST_F(MeshTest, MissingMeshFileThrowsNamingTheFile) {
 TEST_F(MeshTest, MisuseIsReportedNotIgnored) {
   Renderer renderer;
   const BodyId robot = renderer.AddBody(CubeRobot((dir_ / "cube.obj").string()), "robot");
-  EXPECT_THROW(renderer.AddBody(CubeRobot((dir_ / "cube.obj").string()), "robot"), std::invalid_argument);
-  EXPECT_THROW(renderer.SetLinkPoses(robot, {Eigen::Isometry3d::Identity()}), std::invalid_argument);
+  EXPECT_THROW(renderer.AddBody(CubeRobot((dir_ / "cube.obj").string()), "robot"),
+               std::invalid_argument);
+  EXPECT_THROW(renderer.SetLinkPoses(robot, {Eigen::Isometry3d::Identity()}),
+               std::invalid_argument);
   EXPECT_THROW(renderer.SetLinkPoses(BodyId{7}, {}), std::invalid_argument);
   EXPECT_EQ(renderer.FindBody("robot"), robot);
   EXPECT_FALSE(renderer.FindBody("nobody").has_value());
   RgbImage image;
-  EXPECT_THROW(renderer.RenderCamera(Eigen::Isometry3d::Identity(), CameraSpec{}, &image), std::invalid_argument);
+  EXPECT_THROW(renderer.RenderCamera(Eigen::Isometry3d::Identity(), CameraSpec{}, &image),
+               std::invalid_argument);
 }
 
 // The ERS-7 of models/ers7/ers7.urdf at the zero pose, body frame B 0.2 m up.
-std::vector<Eigen::Isometry3d> Ers7LinkPoses(const Description& robot, const Eigen::Isometry3d& X_FB) {
+std::vector<Eigen::Isometry3d> Ers7LinkPoses(const Description& robot,
+                                             const Eigen::Isometry3d& X_FB) {
   std::vector<Eigen::Isometry3d> X_FL;
-  for (const Link& link : robot.links) X_FL.push_back(X_FB * LinkPose(robot, link.name, JointArray<double>{}));
+  for (const Link& link : robot.links)
+    X_FL.push_back(X_FB * LinkPose(robot, link.name, JointArray<double>{}));
   return X_FL;
 }
 
 TEST_F(RendererTest, Ers7SeesOutOfItsOwnHeadAndSeesTheOtherTeamsJacket) {
-  const Description robot = LoadUrdf(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/ers7/ers7.urdf");
+  const Description robot =
+      LoadUrdf(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/ers7/ers7.urdf");
   Eigen::Isometry3d X_FB = Translation(-1.0, 0, 0.2);  // facing +x
   const BodyId red1 = renderer_.AddBody(robot, "red1", Eigen::Vector4d(1, 0.12, 0.12, 1));
   renderer_.SetLinkPoses(red1, Ers7LinkPoses(robot, X_FB));
@@ -529,13 +568,18 @@ TEST_F(RendererTest, Ers7SeesOutOfItsOwnHeadAndSeesTheOtherTeamsJacket) {
   ClassImage classes;
   renderer_.RenderClasses(X_FC, camera, &classes);
   // Nothing of red1 itself in its view: no red pixel at all.
-  EXPECT_EQ(std::count(classes.pixels.begin(), classes.pixels.end(), static_cast<std::uint8_t>(ColorClass::kRed)), 0);
+  EXPECT_EQ(std::count(classes.pixels.begin(), classes.pixels.end(),
+                       static_cast<std::uint8_t>(ColorClass::kRed)),
+            0);
   // blue1's jacket (its torso, tinted) and the ball where the pinhole puts them.
-  const Eigen::Vector2i torso = Project(X_FC, camera, X_FOther * Eigen::Vector3d(-0.05, 0, 0.0)).cast<int>();
-  ASSERT_TRUE(torso.x() >= 0 && torso.x() < camera.width_px && torso.y() >= 0 && torso.y() < camera.height_px);
+  const Eigen::Vector2i torso =
+      Project(X_FC, camera, X_FOther * Eigen::Vector3d(-0.05, 0, 0.0)).cast<int>();
+  ASSERT_TRUE(torso.x() >= 0 && torso.x() < camera.width_px && torso.y() >= 0 &&
+              torso.y() < camera.height_px);
   EXPECT_EQ(classes.At(torso.x(), torso.y()), ColorClass::kBlue);
   const Eigen::Vector2i ball = Project(X_FC, camera, {0.0, -0.25, spec_.ball_radius}).cast<int>();
-  ASSERT_TRUE(ball.x() >= 0 && ball.x() < camera.width_px && ball.y() >= 0 && ball.y() < camera.height_px);
+  ASSERT_TRUE(ball.x() >= 0 && ball.x() < camera.width_px && ball.y() >= 0 &&
+              ball.y() < camera.height_px);
 
   EXPECT_EQ(classes.At(ball.x(), ball.y()), ColorClass::kOrange);
   RgbImage rgb;

@@ -12,9 +12,9 @@ TEST(RgbToYcbcr, KnownColoursGiveTheFullRangeBt601Values) {
   EXPECT_EQ(RgbToYcbcr(0, 0, 0), (Ycbcr{0, 128, 128}));
   EXPECT_EQ(RgbToYcbcr(255, 255, 255), (Ycbcr{255, 128, 128}));
   EXPECT_EQ(RgbToYcbcr(128, 128, 128), (Ycbcr{128, 128, 128}));
-  EXPECT_EQ(RgbToYcbcr(255, 0, 0), (Ycbcr{76, 85, 255}));    // Cr 255.5 clamped
+  EXPECT_EQ(RgbToYcbcr(255, 0, 0), (Ycbcr{76, 85, 255}));  // Cr 255.5 clamped
   EXPECT_EQ(RgbToYcbcr(0, 255, 0), (Ycbcr{150, 44, 21}));
-  EXPECT_EQ(RgbToYcbcr(0, 0, 255), (Ycbcr{29, 255, 107}));   // Cb 255.5 clamped
+  EXPECT_EQ(RgbToYcbcr(0, 0, 255), (Ycbcr{29, 255, 107}));     // Cb 255.5 clamped
   EXPECT_EQ(RgbToYcbcr(255, 115, 13), (Ycbcr{145, 53, 206}));  // ball orange, lit
 }
 
@@ -38,7 +38,8 @@ TEST(RgbToYcbcr, MatchesTheFloatingPointFormulaWithinHalfALevel) {
 TEST(RgbToYuvPlanar, FillsTheFrameRowsTopFirst) {
   RgbImage rgb;
   rgb.Resize(3, 2);
-  const std::uint8_t colours[6][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {0, 0, 0}, {255, 255, 255}, {128, 128, 128}};
+  const std::uint8_t colours[6][3] = {{255, 0, 0}, {0, 255, 0},     {0, 0, 255},
+                                      {0, 0, 0},   {255, 255, 255}, {128, 128, 128}};
   for (int i = 0; i < 6; ++i) std::copy(colours[i], colours[i] + 3, rgb.At(i % 3, i / 3));
   uchile_msgs::camera_frame_t frame{};
   RgbToYuvPlanar(rgb, &frame);
@@ -57,7 +58,8 @@ TEST(RgbToYuvPlanar, FillsTheFrameRowsTopFirst) {
   EXPECT_EQ(frame.v[0][0], 255);
   // The message encodes with the sizes it declares.
   std::vector<std::uint8_t> buffer(static_cast<std::size_t>(frame.getEncodedSize()));
-  EXPECT_EQ(frame.encode(buffer.data(), 0, static_cast<int>(buffer.size())), frame.getEncodedSize());
+  EXPECT_EQ(frame.encode(buffer.data(), 0, static_cast<int>(buffer.size())),
+            frame.getEncodedSize());
 }
 
 }  // namespace
