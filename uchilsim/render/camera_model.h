@@ -8,8 +8,8 @@
 // Requires: an RgbImage and a random generator owned by the caller (seeded
 // explicitly; the same seed and image give the same output bit for bit).
 // Provides: the image, modified in place, in this order (optics, then sensor):
-//   1. blur         separable box (2r+1 taps) or Gaussian (sigma = r/2, 2r+1 taps) of radius r,
-//   edges clamped;
+//   1. blur         separable box or Gaussian (sigma = r/2) of radius r: 2r+1 taps,
+//                   edges clamped;
 //   2. vignetting   gain 1 - strength * (d / d_corner)^2, d the distance from the image centre;
 //   3. colour cast  per-channel gains (R, G, B), e.g. a white-balance error;
 //   4. noise        additive zero-mean Gaussian, per channel and pixel, sigma in full-scale units

@@ -61,9 +61,8 @@
 //     renderer.SetVisible(blue1, false);                  // optional: its own body out of its view
 //     renderer.RenderCamera(X_FC, model.camera, &rgb);    // X_FC = X_FL[camera link]
 //     camera_model.Apply(&rgb, rng);
-//     RgbToYuvPlanar(rgb, &frame);                        // + utime, joints, exposure: the
-//     caller's renderer.RenderClasses(X_FC, model.camera, &classes);  // only when ground truth is
-//     wanted
+//     RgbToYuvPlanar(rgb, &frame);                        // utime, joints, exposure: yours
+//     renderer.RenderClasses(X_FC, model.camera, &classes);  // when ground truth is wanted
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -98,8 +97,8 @@ struct RendererOptions {
   double far_clip = 100.0;                           ///< [m]
   int sphere_slices = 32, sphere_stacks = 16;        ///< tessellation
   int cylinder_slices = 32;
-  double box_cell =
-      0.25;  ///< [m] box faces are grids of cells at most this long (wireframe, points)
+  /// [m] box faces are grids of cells at most this long (wireframe, points)
+  double box_cell = 0.25;
   /// Robot and overview camera images (not class images) are rendered at this
   /// many times the resolution and box-filtered down (anti-aliasing of thin,
   /// distant lines); 1 renders at the camera's resolution.
