@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/testing/assertions.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,21 +27,9 @@ namespace fs = std::filesystem;
 const fs::path kModelsRoot = fs::path(UCHILE_SOURCE_ROOT) / "models";
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using ::uchile::testing::Contains;
 
-template <typename F>
-std::string ConfigErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ConfigError";
-  return "";
-}
+using ::uchile::testing::ConfigErrorOf;
 
 // ---------------------------------------------------------------------- joints
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/testing/assertions.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -24,10 +26,7 @@ const RobotModel& Model(const char* name) {
 }
 const RobotModel& Ers7() { return Model("ERS-7"); }
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using ::uchile::testing::Contains;
 
 // Every joint at the given fraction between its lower (0) and upper (1) limit.
 JointArray<double> AtFraction(const RobotModel& model, double fraction) {

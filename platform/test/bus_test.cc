@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/testing/assertions.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -39,10 +41,7 @@ const RobotModel& Ers7() {
   return model;
 }
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using ::uchile::testing::Contains;
 
 // A joint state that passes CheckJointState for the ERS-7.
 uchile_msgs::joint_state_t GoodJointState(int64_t utime, float first_position = 0.1f) {

@@ -7,6 +7,8 @@
 // frame. Lengths in m, angles in rad.
 #include <gtest/gtest.h>
 
+#include "common/testing/assertions.h"
+
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -28,10 +30,7 @@ namespace fs = std::filesystem;
 const fs::path kModels = fs::path(UCHILE_SOURCE_ROOT) / "models";
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using ::uchile::testing::Contains;
 
 const Description& Ers7() {
   static const Description d = LoadUrdf(kModels / "ers7" / "ers7.urdf");

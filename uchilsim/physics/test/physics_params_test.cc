@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/testing/assertions.h"
+
 #include <filesystem>
 #include <string>
 
@@ -12,10 +14,7 @@
 namespace uchile::sim {
 namespace {
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using ::uchile::testing::Contains;
 
 PhysicsParams Read(const std::string& yaml) {
   ParamReader reader = ParamReader::FromString(yaml, "physics.yaml");
