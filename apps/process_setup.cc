@@ -24,6 +24,9 @@ Usage: )" + program + R"( [options]
   --model MODEL       robot model: ERS-7, ERS-210, or a path to an interface.yaml (default ERS-7)
   --lcm-url URL       LCM bus (default udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152); run tests and
                       tries inside tools/netns-run so nothing leaves the machine
+  --robot-lcm-url URL the robot's own channels (<robot>/...) on a bus of their own, e.g.
+                      udpm://239.255.76.67:7668?ttl=0 (default: all on --lcm-url);
+                      uchile-match gives every robot one
   --config DIR        config folder (default <root>/config)
   --models DIR        models folder (default <root>/models)
   --scenario NAME     config layer between robots/<robot> and defaults
@@ -51,6 +54,7 @@ Exit status: 0 at the end of the run, 2 for bad options, config or model,
     else if (arg == "--player") player = value();
     else if (arg == "--model") options.model = value();
     else if (arg == "--lcm-url") options.lcm_url = value();
+    else if (arg == "--robot-lcm-url") options.robot_lcm_url = value();
     else if (arg == "--config") options.config_dir = value();
     else if (arg == "--models") options.models_dir = value();
     else if (arg == "--scenario") options.scenario = value();
@@ -67,6 +71,9 @@ Exit status: 0 at the end of the run, 2 for bad options, config or model,
   }
   if (!options.output_url.empty() && options.replay_log.empty()) {
     throw ConfigError("--output-url: only with --replay");
+  }
+  if (!options.robot_lcm_url.empty() && !options.replay_log.empty()) {
+    throw ConfigError("--robot-lcm-url: not with --replay (a replay reads one log)");
   }
   if (options.config_dir.empty()) options.config_dir = ProjectRoot() + "/config";
   if (options.models_dir.empty()) options.models_dir = ProjectRoot() + "/models";
@@ -119,6 +126,7 @@ ProcessContext::ProcessContext(ProcessOptions options, std::string process, bool
   auto log = [this](std::string_view text) { Log(std::string(text)); };
   if (options_.replay_log.empty()) {
     live_bus_ = std::make_unique<platform::Bus>(options_.lcm_url, "", log);
+    if (!options_.robot_lcm_url.empty()) live_bus_->Route(options_.robot + "/", options_.robot_lcm_url);
     robot_ = std::make_unique<platform::LcmRobot>(*live_bus_, model_, link);
   } else {
     const std::string out = options_.output_url.empty() ? options_.lcm_url : options_.output_url;

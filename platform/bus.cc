@@ -1,6 +1,10 @@
 #include "platform/bus.h"
 
+#include <poll.h>
+
+#include <cerrno>
 #include <iostream>
+#include <stdexcept>
 
 #include "common/config.h"
 
@@ -23,11 +27,45 @@ bool ShouldLog(int64_t count) { return count <= 3 || count % 1000 == 0; }
 }  // namespace
 
 Bus::Bus(const std::string& url, const std::string& publish_url, LogFunction log)
-    : in_(Open(url)), log_(std::move(log)) {
+    : in_(Open(url)), file_input_(url.starts_with("file://")), log_(std::move(log)) {
   if (!publish_url.empty() && publish_url != url) out_ = Open(publish_url);
 }
 
 Bus::~Bus() = default;
+
+void Bus::Route(const std::string& channel_prefix, const std::string& url) {
+  if (channel_prefix.empty()) throw std::logic_error("Bus::Route: empty channel prefix");
+  if (file_input_ || out_) throw std::logic_error("Bus::Route: a bus replaying a log has no routes");
+  for (const RouteEntry& route : routes_) {
+    if (route.prefix == channel_prefix) throw std::logic_error("Bus::Route: prefix routed twice: " + channel_prefix);
+  }
+  for (const auto& [channel, inbox] : inboxes_) {
+    if (channel.starts_with(channel_prefix)) {
+      throw std::logic_error("Bus::Route(" + channel_prefix + "): '" + channel + "' is already subscribed");
+    }
+  }
+  routes_.push_back({channel_prefix, Open(url)});
+  for (const auto& tap : receive_taps_) AddTap(*routes_.back().lcm, tap.get());
+}
+
+const Bus::RouteEntry* Bus::RouteOf(std::string_view channel) const {
+  const RouteEntry* best = nullptr;
+  for (const RouteEntry& route : routes_) {
+    if (channel.starts_with(route.prefix) && (!best || route.prefix.size() > best->prefix.size())) best = &route;
+  }
+  return best;
+}
+
+lcm::LCM& Bus::Receiver(std::string_view channel) {
+  const RouteEntry* route = RouteOf(channel);
+  return route ? *route->lcm : *in_;
+}
+
+lcm::LCM& Bus::Sender(std::string_view channel) {
+  const RouteEntry* route = RouteOf(channel);
+  if (route) return *route->lcm;
+  return out_ ? *out_ : *in_;
+}
 
 void Bus::Log(std::string_view text) const {
   if (log_) {
@@ -44,7 +82,7 @@ void Bus::AddInbox(std::unique_ptr<InboxBase> inbox) {
   raw->bus_ = this;
   inboxes_.emplace(channel, std::move(inbox));
   // LCM reads the channel as a regular expression; our names have no special characters.
-  in_->subscribeFunction(channel, &Bus::OnMessage, static_cast<void*>(raw));
+  Receiver(channel).subscribeFunction(channel, &Bus::OnMessage, static_cast<void*>(raw));
 }
 
 InboxBase* Bus::Find(std::string_view channel) const {
@@ -73,19 +111,24 @@ void Bus::OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel, 
   }
 }
 
-void Bus::TapReceived(const std::string& regex, RawTap on_receive) {
-  receive_taps_.push_back(std::make_unique<RawTap>(std::move(on_receive)));
-  in_->subscribeFunction(
-      regex,
-      +[](const lcm::ReceiveBuffer* rbuf, const std::string& channel, RawTap* tap) {
-        (*tap)(channel, rbuf->data, rbuf->data_size);
+void Bus::AddTap(lcm::LCM& lcm, ReceiveTap* tap) {
+  lcm.subscribeFunction(
+      tap->regex,
+      +[](const lcm::ReceiveBuffer* rbuf, const std::string& channel, ReceiveTap* context) {
+        context->tap(channel, rbuf->data, rbuf->data_size);
       },
-      receive_taps_.back().get());
+      tap);
+}
+
+void Bus::TapReceived(const std::string& regex, RawTap on_receive) {
+  receive_taps_.push_back(std::make_unique<ReceiveTap>(ReceiveTap{regex, std::move(on_receive)}));
+  AddTap(*in_, receive_taps_.back().get());
+  for (RouteEntry& route : routes_) AddTap(*route.lcm, receive_taps_.back().get());
 }
 
 bool Bus::PublishRaw(const std::string& channel, const void* data, std::size_t size) {
   if (publish_tap_) publish_tap_(channel, data, size);
-  lcm::LCM& lcm = out_ ? *out_ : *in_;
+  lcm::LCM& lcm = Sender(channel);
   if (lcm.publish(channel, data, static_cast<unsigned int>(size)) != 0) {
     if (ShouldLog(++publish_failures_)) Log("bus: could not publish on '" + channel + "'");
     return false;
@@ -94,8 +137,26 @@ bool Bus::PublishRaw(const std::string& channel, const void* data, std::size_t s
 }
 
 int Bus::Handle(int timeout_ms) {
-  const int status = in_->handleTimeout(timeout_ms);
-  return status < 0 ? -1 : (status > 0 ? 1 : 0);
+  if (routes_.empty()) {
+    const int status = in_->handleTimeout(timeout_ms);
+    return status < 0 ? -1 : (status > 0 ? 1 : 0);
+  }
+  // Wait on every instance, then dispatch one message from a ready one; the
+  // search starts after the last one served so that no route starves.
+  const std::size_t count = routes_.size() + 1;
+  auto instance = [this](std::size_t i) -> lcm::LCM& { return i == 0 ? *in_ : *routes_[i - 1].lcm; };
+  std::vector<pollfd> fds(count);
+  for (std::size_t i = 0; i < count; ++i) fds[i] = {instance(i).getFileno(), POLLIN, 0};
+  const int ready = poll(fds.data(), static_cast<nfds_t>(count), timeout_ms);
+  if (ready < 0) return errno == EINTR ? 0 : -1;
+  for (std::size_t k = 0; ready > 0 && k < count; ++k) {
+    const std::size_t i = (next_ready_ + k) % count;
+    if (fds[i].revents == 0) continue;
+    next_ready_ = (i + 1) % count;
+    const int status = instance(i).handleTimeout(0);
+    return status < 0 ? -1 : (status > 0 ? 1 : 0);
+  }
+  return 0;
 }
 
 ChannelStats Bus::TotalStats() const {

@@ -7,6 +7,10 @@
 //
 // Inputs and outputs may use different LCM URLs: a log replay reads from
 // file://<log> and publishes to the live bus or to another log.
+//
+// Routes: channels under a prefix ("blue1/") may live on a bus of their own
+// (another multicast port), so that a robot's traffic reaches only the clock
+// and that robot's processes instead of every socket of the match.
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -182,6 +186,13 @@ class Bus {
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
 
+  /// Carries every channel starting with `channel_prefix` (e.g. "blue1/") on
+  /// its own LCM instance opened on `url`, for receiving and publishing; the
+  /// longest matching prefix wins, other channels stay on the main URL. Call
+  /// before subscribing to any channel under the prefix (std::logic_error
+  /// otherwise). Throws ConfigError naming the URL when LCM cannot open it.
+  void Route(const std::string& channel_prefix, const std::string& url);
+
   /// Subscribes to `channel`, keeping the last `keep` messages. `max_bytes`
   /// bounds what is even decoded.
   template <typename Msg>
@@ -202,7 +213,8 @@ class Bus {
 
   /// Raw taps, for recorders: `on_receive` sees every message on channels
   /// matching `regex` (an LCM channel regex) before any decoding; `on_publish`
-  /// sees every message this bus publishes.
+  /// sees every message this bus publishes. A receive tap listens on every
+  /// route too, including routes added later.
   using RawTap = std::function<void(const std::string& channel, const void* data, std::size_t size)>;
   void TapReceived(const std::string& regex, RawTap on_receive);
   void TapPublished(RawTap on_publish) { publish_tap_ = std::move(on_publish); }
@@ -222,7 +234,7 @@ class Bus {
   bool PublishRaw(const std::string& channel, const void* data, std::size_t size);
 
   /// Dispatches one received message into its inbox, waiting up to
-  /// `timeout_ms` for it. Returns 1, 0 on time-out, or -1 when the input has
+  /// `timeout_ms` for it (on every route: ready routes take turns). Returns 1, 0 on time-out, or -1 when the input has
   /// ended or failed (the end of a replayed log). One at a time, so that a
   /// replayed log is read no further than the tick being served needs.
   int Handle(int timeout_ms);
@@ -232,20 +244,37 @@ class Bus {
   int64_t publish_failures() const { return publish_failures_; }
   /// Writes a warning to the log sink (stderr by default).
   void Log(std::string_view text) const;
-  /// The file descriptor to poll for incoming data.
+  /// The file descriptor of the main URL, to poll for incoming data.
   int fileno() { return in_->getFileno(); }
 
  private:
+  struct RouteEntry {
+    std::string prefix;
+    std::unique_ptr<lcm::LCM> lcm;
+  };
+  struct ReceiveTap {
+    std::string regex;
+    RawTap tap;
+  };
+  /// The instance that carries `channel`: a route's, else the main one (receiving).
+  lcm::LCM& Receiver(std::string_view channel);
+  /// The instance to publish `channel` on.
+  lcm::LCM& Sender(std::string_view channel);
+  const RouteEntry* RouteOf(std::string_view channel) const;
+  void AddTap(lcm::LCM& lcm, ReceiveTap* tap);
   void AddInbox(std::unique_ptr<InboxBase> inbox);
   static void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel, void* inbox);
 
   std::unique_ptr<lcm::LCM> in_;
   std::unique_ptr<lcm::LCM> out_;  // null when publishing on in_
+  std::vector<RouteEntry> routes_;
+  bool file_input_ = false;  // reading a log: never routed
+  std::size_t next_ready_ = 0;  // where Handle starts looking among ready instances
   std::map<std::string, std::unique_ptr<InboxBase>, std::less<>> inboxes_;
   std::vector<uint8_t> encode_buffer_;
   int64_t publish_failures_ = 0;
   RawTap publish_tap_;
-  std::vector<std::unique_ptr<RawTap>> receive_taps_;
+  std::vector<std::unique_ptr<ReceiveTap>> receive_taps_;
   LogFunction log_;
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // Channel names. Robot channels are namespaced "<robot>/<topic>" (robot names
-// like "blue1", "red4") so that many robots share one LCM bus; the clock, game
-// state and ground truth are global. docs/protocol.md lists every channel with
+// like "blue1", "red4") so that many robots can share one LCM bus, or each
+// robot's channels can be routed to a bus of its own (RobotBusUrl); the clock,
+// hellos, game state, team messages and ground truth are global. docs/protocol.md lists every channel with
 // its direction, rate and type.
 
 #include <string>
@@ -14,7 +15,6 @@ namespace uchile::platform {
 inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152";
 
 inline constexpr std::string_view kClockChannel = "clock";            // sim_clock_t
-inline constexpr std::string_view kAckChannel = "clock_ack";          // tick_ack_t
 inline constexpr std::string_view kHelloChannel = "clock_hello";      // process_hello_t
 inline constexpr std::string_view kGameStateChannel = "game_state";   // game_state_t
 inline constexpr std::string_view kGroundTruthChannel = "ground_truth";  // ground_truth_t
@@ -25,6 +25,7 @@ struct RobotChannels {
 
   std::string robot;          ///< "blue1"
   std::string tick;           ///< tick_t, clock -> both processes
+  std::string tick_ack;       ///< tick_ack_t, both processes -> clock
   std::string camera;         ///< camera_frame_t, robot -> perceptual
   std::string joint_state;    ///< joint_state_t, robot -> engine
   std::string joint_command;  ///< joint_command_t, engine -> robot
@@ -33,6 +34,12 @@ struct RobotChannels {
   std::string localization;   ///< localization_t, perceptual -> engine
   std::string team_out;       ///< team_message_t, engine -> relay
 };
+
+/// The bus of robot `robot_index` (0..7: blue1..blue4, red1..red4) derived
+/// from the main bus udpm://GROUP:PORT?options: the same group and options on
+/// port PORT + 1 + robot_index. Throws ConfigError naming the URL when it is
+/// not a udpm URL with a port, or the port would leave 1..65535.
+std::string RobotBusUrl(const std::string& base_url, int robot_index);
 
 /// "team_blue" or "team_red": team messages relayed to a team.
 std::string TeamChannel(std::string_view team);

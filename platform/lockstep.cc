@@ -38,6 +38,7 @@ std::string CheckTick(const uchile_msgs::tick_t& tick) {
 LockstepParticipant::LockstepParticipant(Bus& bus, Options options)
     : bus_(bus), options_(std::move(options)) {
   const RobotChannels channels(options_.robot);
+  ack_channel_ = channels.tick_ack;
   bus_.Listen<uchile_msgs::tick_t>(
       channels.tick, [this](const uchile_msgs::tick_t& tick) { OnTick(tick); }, CheckTick);
   bus_.Listen<uchile_msgs::sim_clock_t>(std::string(kClockChannel),
@@ -117,6 +118,13 @@ LockstepParticipant::Next LockstepParticipant::AwaitTick() {
         }
         if (bus_.Handle(std::max(1, MillisecondsUntil(deadline))) < 0) return Next::kInputEnded;
       }
+      // The acknowledgement's counters, taken now: everything received on the
+      // robot's channels up to its tick is fixed by the protocol, what comes
+      // later (a peer's outputs of this tick) is not. Accepted clock messages
+      // are left out: on a robot bus of its own the tick and the clock travel
+      // on different sockets, so their order is not fixed either.
+      counters_ = bus_.TotalStats();
+      if (const InboxBase* clock = bus_.Find(kClockChannel)) counters_.received -= clock->stats().received;
       ++ticks_served_;
       return Next::kServe;
     }
@@ -154,12 +162,12 @@ void LockstepParticipant::Acknowledge() {
   ack.process = options_.process;
   ack.outputs = std::move(outputs_);
   ack.num_outputs = static_cast<int16_t>(ack.outputs.size());
-  const ChannelStats stats = bus_.TotalStats();
+  const ChannelStats& stats = counters_;
   ack.messages_received = static_cast<int32_t>(stats.received);
   ack.messages_rejected = static_cast<int32_t>(stats.rejected());
   ack.messages_duplicate = static_cast<int32_t>(stats.duplicates);
   ack.ticks_out_of_order = static_cast<int32_t>(ticks_out_of_order_);
-  bus_.Publish(std::string(kAckChannel), ack);
+  bus_.Publish(ack_channel_, ack);
   outputs_ = std::move(ack.outputs);  // keep the capacity for the next tick
   outputs_.clear();
 }
@@ -168,8 +176,6 @@ void LockstepParticipant::Acknowledge() {
 
 LockstepClock::LockstepClock(Bus& bus, Options options)
     : bus_(bus), options_(options) {
-  bus_.Listen<uchile_msgs::tick_ack_t>(std::string(kAckChannel),
-                                       [this](const uchile_msgs::tick_ack_t& ack) { OnAck(ack); });
   bus_.Listen<uchile_msgs::process_hello_t>(
       std::string(kHelloChannel), [this](const uchile_msgs::process_hello_t& hello) {
         pids_[{hello.robot, hello.process}] = hello.pid;
@@ -177,6 +183,12 @@ LockstepClock::LockstepClock(Bus& bus, Options options)
 }
 
 void LockstepClock::AwaitHello(const std::vector<ProcessName>& processes) {
+  // Acknowledgements come on each robot's channel (its own bus when routed).
+  for (const auto& name : processes) {
+    const std::string channel = RobotChannels(name.robot).tick_ack;
+    if (bus_.Find(channel)) continue;
+    bus_.Listen<uchile_msgs::tick_ack_t>(channel, [this](const uchile_msgs::tick_ack_t& ack) { OnAck(ack); });
+  }
   const auto deadline = Clock::now() + std::chrono::milliseconds(options_.start_timeout_ms);
   auto missing = [&] {
     std::string names;

@@ -8,7 +8,8 @@
 //      and every message they consume at it (the sensor messages, and in
 //      lockstep mode the outputs r's processes acknowledged at their last tick);
 //   3. each listed process waits until it holds every listed message it
-//      subscribes to, computes, publishes its outputs, then tick_ack_t;
+//      subscribes to, computes, publishes its outputs, then tick_ack_t on
+//      "r/tick_ack";
 //   4. in lockstep mode the clock advances only when every ack (and every
 //      listed output it subscribes to) is in; a process silent for longer
 //      than the ack timeout is named in an error and the run stops.
@@ -115,11 +116,13 @@ class LockstepParticipant {
 
   Bus& bus_;
   Options options_;
+  std::string ack_channel_;  // "<robot>/tick_ack"
   std::vector<uchile_msgs::tick_t> pending_;  // received, not yet taken; sorted by tick index
   bool end_of_run_ = false;
   int64_t last_tick_ = -1;  // index of the last tick taken (served or not)
   bool started_ = false;
   uchile_msgs::tick_t tick_{};
+  ChannelStats counters_;  // for the acknowledgement, taken when the tick's inputs were complete
   std::vector<uchile_msgs::stamped_channel_t> outputs_;
   int64_t ticks_served_ = 0;
   int64_t ticks_out_of_order_ = 0;
@@ -146,7 +149,8 @@ class LockstepClock {
 
   LockstepClock(Bus& bus, Options options);
 
-  /// Staged start-up: waits until every process has said hello. Throws
+  /// Staged start-up: listens for the acknowledgements of every robot of
+  /// `processes` ("<robot>/tick_ack"), then waits until every process has said hello. Throws
   /// LockstepError naming those that did not within the start timeout.
   void AwaitHello(const std::vector<ProcessName>& processes);
   /// pid from a process's hello (0 if unknown).

@@ -58,7 +58,7 @@ void RunRecorder::WriteTick(const LockstepClock& clock, const std::vector<Proces
     const int size = ack->getEncodedSize();
     ack_buffer_.resize(static_cast<std::size_t>(size));
     ack->encode(ack_buffer_.data(), 0, size);
-    Write(std::string(kAckChannel), std::string(ack_buffer_.begin(), ack_buffer_.end()), utime);
+    Write(RobotChannels(name.robot).tick_ack, std::string(ack_buffer_.begin(), ack_buffer_.end()), utime);
   }
 }
 

@@ -171,6 +171,63 @@ TEST_F(BusTest, MessagesOnOtherChannelsAreNotDelivered) {
   EXPECT_EQ(inbox.stats().received, 0);
 }
 
+// ------------------------------------------------------------------ routes
+
+TEST_F(BusTest, RoutedChannelsTravelOnTheirOwnInstanceAndTheRestStayOnTheMainOne) {
+  bus_.Route("blue1/", kMemq);
+  bus_.Route("blue2/", kMemq);
+  auto& routed = JointStates();  // blue1/joint_state
+  auto& other = bus_.Subscribe<uchile_msgs::joint_state_t>("blue2/joint_state");
+  std::vector<int64_t> acks;
+  bus_.Listen<uchile_msgs::tick_ack_t>("global_ack", [&](const uchile_msgs::tick_ack_t& ack) {
+    acks.push_back(ack.utime);
+  });
+  uchile_msgs::tick_ack_t ack{};
+  ack.utime = 16000;
+  for (int64_t utime : {8000, 16000, 24000}) {
+    ASSERT_TRUE(bus_.Publish(kChannel, GoodJointState(utime)));
+    ASSERT_TRUE(bus_.Publish("blue2/joint_state", GoodJointState(utime)));
+  }
+  ASSERT_TRUE(bus_.Publish("global_ack", ack));
+  EXPECT_EQ(Drain(), 7);
+  EXPECT_EQ(routed.stats().received, 3);
+  EXPECT_EQ(other.stats().received, 3);
+  EXPECT_EQ(acks, std::vector<int64_t>{16000});
+  EXPECT_EQ(bus_.Handle(10), 0);
+}
+
+TEST_F(BusTest, ReceiveTapsSeeEveryRouteEvenOnesAddedLater) {
+  std::vector<std::string> seen;
+  bus_.Route("blue1/", kMemq);
+  bus_.TapReceived("(blue|red)[1-4]/.*", [&](const std::string& channel, const void*, std::size_t) {
+    seen.push_back(channel);
+  });
+  bus_.Route("red4/", kMemq);
+  ASSERT_TRUE(bus_.Publish("blue1/odometry", GoodJointState(8000)));
+  ASSERT_TRUE(bus_.Publish("red4/odometry", GoodJointState(8000)));
+  ASSERT_TRUE(bus_.Publish("blue3/odometry", GoodJointState(8000)));
+  Drain();
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, (std::vector<std::string>{"blue1/odometry", "blue3/odometry", "red4/odometry"}));
+}
+
+TEST_F(BusTest, RoutingAChannelAlreadySubscribedIsALogicError) {
+  JointStates();
+  EXPECT_THROW(bus_.Route("blue1/", kMemq), std::logic_error);
+  bus_.Route("red1/", kMemq);
+  EXPECT_THROW(bus_.Route("red1/", kMemq), std::logic_error);
+  EXPECT_THROW(bus_.Route("", kMemq), std::logic_error);
+}
+
+TEST_F(BusTest, ARouteToABadUrlIsConfigErrorNamingTheUrl) {
+  try {
+    bus_.Route("blue1/", "nonsense://x");
+    FAIL() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("nonsense://x"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Bus, UnknownUrlIsConfigErrorNamingTheUrl) {
   try {
     Bus bus("nonsense://nowhere");
@@ -498,28 +555,28 @@ TEST_F(BusTest, TotalStatsSumsOverChannels) {
 
 TEST_F(BusTest, ListenerGetsEveryAcceptedMessageAndNoRejectedOne) {
   std::vector<std::string> processes;
-  bus_.Listen<uchile_msgs::tick_ack_t>("clock_ack", [&](const uchile_msgs::tick_ack_t& ack) {
+  bus_.Listen<uchile_msgs::tick_ack_t>("blue1/tick_ack", [&](const uchile_msgs::tick_ack_t& ack) {
     processes.push_back(ack.robot + "/" + ack.process);
   });
   uchile_msgs::tick_ack_t ack{};
   ack.utime = 8000;
   ack.robot = "blue1";
   ack.process = "engine";
-  bus_.Publish("clock_ack", ack);
+  bus_.Publish("blue1/tick_ack", ack);
   ack.process = "perceptual";  // same utime: a listener keeps no utimes, so no duplicates
-  bus_.Publish("clock_ack", ack);
+  bus_.Publish("blue1/tick_ack", ack);
   const std::vector<uint8_t> bytes = Encode(ack);
-  PublishBytes("clock_ack", bytes, bytes.size() - 2);
+  PublishBytes("blue1/tick_ack", bytes, bytes.size() - 2);
   std::vector<uint8_t> longer = bytes;
   longer.push_back(0);
-  PublishBytes("clock_ack", longer);
+  PublishBytes("blue1/tick_ack", longer);
   Drain();
   EXPECT_EQ(processes, (std::vector<std::string>{"blue1/engine", "blue1/perceptual"}));
-  const ChannelStats& stats = bus_.Find("clock_ack")->stats();
+  const ChannelStats& stats = bus_.Find("blue1/tick_ack")->stats();
   EXPECT_EQ(stats.received, 2);
   EXPECT_EQ(stats.malformed, 1);
   EXPECT_EQ(stats.oversized, 1);
-  EXPECT_FALSE(bus_.Find("clock_ack")->Has(8000));
+  EXPECT_FALSE(bus_.Find("blue1/tick_ack")->Has(8000));
 }
 
 // ------------------------------------------------------------ message checks

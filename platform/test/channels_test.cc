@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/config.h"
+
 #include <string>
 
 namespace uchile::platform {
@@ -12,6 +14,7 @@ TEST(RobotChannels, NamesEveryChannelUnderTheRobot) {
   const RobotChannels channels("blue1");
   EXPECT_EQ(channels.robot, "blue1");
   EXPECT_EQ(channels.tick, "blue1/tick");
+  EXPECT_EQ(channels.tick_ack, "blue1/tick_ack");
   EXPECT_EQ(channels.camera, "blue1/camera");
   EXPECT_EQ(channels.joint_state, "blue1/joint_state");
   EXPECT_EQ(channels.joint_command, "blue1/joint_command");
@@ -31,15 +34,29 @@ TEST(RobotChannels, DifferentRobotsGetDifferentChannels) {
 
 TEST(RobotChannels, GlobalChannelsAreNotUnderARobot) {
   for (std::string_view channel :
-       {kClockChannel, kAckChannel, kHelloChannel, kGameStateChannel, kGroundTruthChannel}) {
+       {kClockChannel, kHelloChannel, kGameStateChannel, kGroundTruthChannel}) {
     EXPECT_FALSE(channel.empty());
     EXPECT_EQ(channel.find('/'), std::string_view::npos) << channel;
   }
   EXPECT_EQ(kClockChannel, "clock");
-  EXPECT_EQ(kAckChannel, "clock_ack");
   EXPECT_EQ(kHelloChannel, "clock_hello");
   EXPECT_EQ(kGameStateChannel, "game_state");
   EXPECT_EQ(kGroundTruthChannel, "ground_truth");
+}
+
+TEST(RobotBusUrl, AddsOnePlusTheRobotIndexToThePortKeepingGroupAndOptions) {
+  EXPECT_EQ(RobotBusUrl("udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152", 0),
+            "udpm://239.255.76.67:7668?ttl=0&recv_buf_size=2097152");
+  EXPECT_EQ(RobotBusUrl("udpm://239.255.76.67:7667?ttl=0", 7), "udpm://239.255.76.67:7675?ttl=0");
+  EXPECT_EQ(RobotBusUrl("udpm://239.1.2.3:9000", 3), "udpm://239.1.2.3:9004");
+}
+
+TEST(RobotBusUrl, RejectsWhatHasNoPortToDeriveFrom) {
+  for (const char* url : {"file:///tmp/x.lcm", "udpm://239.1.2.3", "udpm://239.1.2.3?ttl=0", "udpm://239.1.2.3:x",
+                          "udpm://239.1.2.3:65535", "memq://"}) {
+    EXPECT_THROW(RobotBusUrl(url, 0), ConfigError) << url;
+  }
+  EXPECT_THROW(RobotBusUrl("udpm://239.1.2.3:7667", -1), ConfigError);
 }
 
 TEST(TeamChannel, PrefixesTheTeamName) {

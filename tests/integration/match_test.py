@@ -38,7 +38,7 @@ def a_match_is_played_and_writes_its_result_and_log():
         # The log is a plain LCM log with every robot's traffic, and no camera images by default.
         cmp = run([binary("log-compare"), os.path.join(out, "match.lcm"), os.path.join(out, "match.lcm")])
         for channel in ("clock", "game_state", "ground_truth", "blue2/joint_state", "red1/joint_command",
-                        "red2/percepts", "blue1/localization", "clock_ack"):
+                        "red2/percepts", "blue1/localization", "blue1/tick_ack", "red2/tick_ack"):
             check(f"\n{channel}:" in "\n" + cmp.stdout, f"{channel} is in the log:\n{cmp.stdout}")
         check("/camera:" not in cmp.stdout, "camera images only with --log-camera")
         # The final scene is saved and starts the next match.

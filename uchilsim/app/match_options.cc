@@ -32,6 +32,9 @@ Usage: uchile-match [options]
                       per robot and simulated second; off by default)
   --camera-dumps N    also write every Nth camera frame of every robot as DIR/frames/*.png
   --ack-timeout-ms MS a robot process silent this long is named and the match stops (default 2000)
+  --lcm-url URL       the match's global bus, udpm://GROUP:PORT?options (default
+                      udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152); every robot's own
+                      channels go on a bus of their own: PORT+1..PORT+8 for blue1..blue4, red1..red4
   --quiet             no progress lines
   --help              this text
 
@@ -112,6 +115,11 @@ MatchOptions ParseMatchOptions(int argc, char** argv) {
     throw ConfigError("--model: expected ERS-7 or ERS-210, got '" + options.model + "'");
   }
   if (options.lcm_url.empty()) options.lcm_url = platform::kDefaultLcmUrl;
+  try {
+    platform::RobotBusUrl(options.lcm_url, 7);  // the robots' buses must be derivable
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("--lcm-url: ") + e.what());
+  }
   return options;
 }
 

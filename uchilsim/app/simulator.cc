@@ -190,6 +190,13 @@ struct Simulator::Impl {
     camera_model = std::make_unique<CameraModel>(LoadParams<CameraModelParams>(config, "camera_model", &origins));
 
     bus = std::make_unique<Bus>(o.lcm_url);
+    // Every robot's own traffic on a bus of its own: its packets reach only
+    // this process and the robot's two processes (docs/decisions/0006).
+    for (const SceneRobot& entry : scene.robots) {
+      if (const auto id = ParseRobotName(entry.name)) {
+        bus->Route(entry.name + "/", platform::RobotBusUrl(o.lcm_url, RobotIndex(*id)));
+      }
+    }
     LockstepClock::Options clock_options;
     clock_options.period_us = kPeriodUs;
     clock_options.lockstep = !o.real_time;
@@ -225,7 +232,9 @@ struct Simulator::Impl {
       for (const char* process : {"perceptual", "engine"}) {
         process_names.push_back({robot.name, process});
         std::vector<std::string> argv = {o.bin_dir + "/" + process, "--robot", robot.name, "--model", o.model,
-                                         "--lcm-url", o.lcm_url, "--config", (fs::path(o.root) / "config").string(),
+                                         "--lcm-url", o.lcm_url,
+                                         "--robot-lcm-url", platform::RobotBusUrl(o.lcm_url, RobotIndex(robot.id)),
+                                         "--config", (fs::path(o.root) / "config").string(),
                                          "--models", (fs::path(o.root) / "models").string()};
         if (!o.scenario.empty()) argv.insert(argv.end(), {"--scenario", o.scenario});
         processes.Spawn(robot.name + "/" + process, argv,
