@@ -21,18 +21,11 @@ import math
 import re
 import sys
 import xml.etree.ElementTree as ET
+import os
 
-
-def rpy_matrix(roll, pitch, yaw):
-    """URDF rpy: R = Rz(yaw) * Ry(pitch) * Rx(roll)."""
-    cr, sr = math.cos(roll), math.sin(roll)
-    cp, sp = math.cos(pitch), math.sin(pitch)
-    cy, sy = math.cos(yaw), math.sin(yaw)
-    return [
-        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-        [-sp, cp * sr, cp * cr],
-    ]
+# The URDF rpy convention is written once, in the mesh generator.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "mesh_generator"))
+from generate_meshes import rpy_matrix  # noqa: E402
 
 
 def numbers(text, count, default):

@@ -13,11 +13,13 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <random>
 
+#include "common/robot_model.h"
 #include "uchilsim/model/field.h"
 #include "uchilsim/model/load_urdf.h"
 #include "uchilsim/render/camera_model.h"
@@ -29,14 +31,11 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
+// The camera of the shipped model file (models/ers7/interface.yaml).
 CameraSpec Ers7Camera() {
-  CameraSpec c;
-  c.width_px = 208;
-  c.height_px = 160;
-  c.horizontal_fov = 56.9 * kDeg;
-  c.vertical_fov = 45.2 * kDeg;
-  c.frame_rate = 30;
-  return c;
+  static const CameraSpec camera =
+      RobotModel::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models", "ERS-7").camera;
+  return camera;
 }
 
 struct Scene {

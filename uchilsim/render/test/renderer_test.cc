@@ -11,6 +11,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "common/robot_model.h"
 #include "uchilsim/model/field.h"
 #include "uchilsim/model/load_urdf.h"
 
@@ -21,24 +22,18 @@ constexpr double kDeg = std::numbers::pi / 180;
 const std::filesystem::path kFieldFile =
     std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/field/field_2005.yaml";
 
-CameraSpec Ers7Camera() {  // robot-and-field-data.md §1.7
-  CameraSpec c;
-  c.width_px = 208;
-  c.height_px = 160;
-  c.horizontal_fov = 56.9 * kDeg;
-  c.vertical_fov = 45.2 * kDeg;
-  c.frame_rate = 30;
-  return c;
+// The camera of the shipped model file (models/ers7/interface.yaml).
+CameraSpec Ers7Camera() {
+  static const CameraSpec camera =
+      RobotModel::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models", "ERS-7").camera;
+  return camera;
 }
 
-CameraSpec Ers210Camera() {  // robot-and-field-data.md §2
-  CameraSpec c;
-  c.width_px = 176;
-  c.height_px = 144;
-  c.horizontal_fov = 57.6 * kDeg;
-  c.vertical_fov = 47.8 * kDeg;
-  c.frame_rate = 25;
-  return c;
+// The camera of the shipped model file (models/ers210/interface.yaml).
+CameraSpec Ers210Camera() {
+  static const CameraSpec camera =
+      RobotModel::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models", "ERS-210").camera;
+  return camera;
 }
 
 // The optical camera frame C at p_FEye looking at p_FTarget, built here
