@@ -215,10 +215,12 @@ int LockstepClock::PidOf(const ProcessName& name) const {
   return it == pids_.end() ? 0 : it->second;
 }
 
-void LockstepClock::List(const std::string& robot, const std::string& channel) {
+void LockstepClock::List(const std::string& robot, const std::string& channel) { List(robot, channel, utime()); }
+
+void LockstepClock::List(const std::string& robot, const std::string& channel, int64_t message_utime) {
   stamped_channel_t input{};
   input.channel = channel;
-  input.utime = utime();
+  input.utime = message_utime;
   robots_[robot].message.inputs.push_back(std::move(input));
 }
 

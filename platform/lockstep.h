@@ -161,6 +161,9 @@ class LockstepClock {
 
   /// Declares that `robot`'s processes consume a message published on `channel` at this tick.
   void List(const std::string& robot, const std::string& channel);
+  /// The same for a message stamped otherwise: a camera frame carries its
+  /// exposure time, the tick before the one that delivers it.
+  void List(const std::string& robot, const std::string& channel, int64_t message_utime);
   /// Declares that `process` of `robot` serves this tick.
   void Serve(const ProcessName& name);
 

@@ -2,7 +2,7 @@
 if(NOT TARGET uchile_sim_physics)
   return()  # the physics is not in this tree yet
 endif()
-add_library(uchile_sim_app simulator.cc match_options.cc)
+add_library(uchile_sim_app simulator.cc camera_pipeline.cc match_options.cc)
 target_include_directories(uchile_sim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(uchile_sim_app PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
 target_link_libraries(uchile_sim_app
@@ -15,3 +15,8 @@ target_link_libraries(uchile-match PRIVATE uchile_sim_app uchile_warnings)
 set_target_properties(uchile-match PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 uchile_add_benchmark(match_benchmark SOURCES match_benchmark.cc LABELS sim LIBS uchile_sim_app NETNS)
+
+uchile_add_test(camera_pipeline_test
+  SOURCES test/camera_pipeline_test.cc ../render/test/lsan_suppressions.cc
+  LABELS sim unit
+  LIBS uchile_sim_app)

@@ -1,5 +1,7 @@
 #include "uchilsim/app/simulator.h"
 
+#include "uchilsim/app/camera_pipeline.h"
+
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -28,10 +30,6 @@
 #include "uchilsim/model/field.h"
 #include "uchilsim/model/load_urdf.h"
 #include "uchilsim/physics/physics_world.h"
-#include "uchilsim/render/camera_model.h"
-#include "uchilsim/render/image_io.h"
-#include "uchilsim/render/renderer.h"
-#include "uchilsim/render/yuv.h"
 
 namespace uchile::sim {
 namespace {
@@ -66,15 +64,12 @@ struct SimRobot {
   PlayerId id;
   platform::RobotChannels channels;
   int physics = -1;
-  BodyId body;
   Inbox<uchile_msgs::joint_command_t>* commands = nullptr;
   int64_t frames = 0;
   bool on_field = true;
-  // This tick's sensor messages, made before any is sent (a send wakes every
-  // process on the bus, which would compete with the rendering for the cores).
+  // This tick's joint state, made before any message is sent (a send wakes
+  // the robot's processes, which would compete with the physics for the cores).
   uchile_msgs::joint_state_t state{};
-  uchile_msgs::camera_frame_t frame{};
-  bool frame_due = false;
 };
 
 std::string JsonString(const std::string& text) {
@@ -130,9 +125,11 @@ struct Simulator::Impl {
   RobotModel robot_model;
   JointArray<double> stand{};
   std::unique_ptr<PhysicsWorld> physics;
-  std::unique_ptr<Renderer> renderer;
   std::unique_ptr<GameController> game;
-  std::unique_ptr<CameraModel> camera_model;
+  std::unique_ptr<CameraPipeline> cameras;
+  WorldSnapshot snapshot;                         // the world handed to the cameras at this tick
+  std::vector<uchile_msgs::camera_frame_t> frames;  // exposed at the last tick, published at this one
+  std::vector<bool> exposed;
   std::mt19937_64 rng;
   std::unique_ptr<Bus> bus;
   std::unique_ptr<LockstepClock> clock;
@@ -141,7 +138,6 @@ struct Simulator::Impl {
   std::vector<SimRobot> robots;
   std::vector<ProcessName> process_names;
   std::size_t camera_link = 0;
-  std::unique_ptr<VideoWriter> video;
 
   /// Uniform noise of standard deviation `sigma`, from the match's generator.
   double Noise(double sigma) {
@@ -175,19 +171,14 @@ struct Simulator::Impl {
 
     physics = std::make_unique<PhysicsWorld>(LoadParams<PhysicsParams>(config, "physics", &origins));
     physics->AddStatic(field_description);
-    RendererOptions render_options;
-    render_options.width_px = robot_model.camera.width_px;
-    render_options.height_px = robot_model.camera.height_px;
-    renderer = std::make_unique<Renderer>(render_options);
-    renderer->AddBody(field_description, "field");
     const Eigen::Vector2d ball_start = scene.ball ? scene.ball->p_F : Eigen::Vector2d::Zero();
     physics->AddBall(ball_description, Eigen::Vector3d(ball_start.x(), ball_start.y(), field.ball_radius));
     if (scene.ball) {
       physics->SetBallState(Eigen::Vector3d(ball_start.x(), ball_start.y(), field.ball_radius),
                             Eigen::Vector3d(scene.ball->v_F.x(), scene.ball->v_F.y(), 0));
     }
-    renderer->AddBody(ball_description, "ball");
-    camera_model = std::make_unique<CameraModel>(LoadParams<CameraModelParams>(config, "camera_model", &origins));
+    CameraPipelineSetup cameras_setup;
+    cameras_setup.camera_model = LoadParams<CameraModelParams>(config, "camera_model", &origins);
 
     bus = std::make_unique<Bus>(o.lcm_url);
     // Every robot's own traffic on a bus of its own: its packets reach only
@@ -212,21 +203,32 @@ struct Simulator::Impl {
       if (entry.model != o.model) {
         throw ConfigError(o.scene + ": robot '" + entry.name + "' is an " + entry.model + "; this match plays " + o.model);
       }
-      SimRobot robot{entry.name, *id, platform::RobotChannels(entry.name), -1, {}, nullptr, 0, true};
+      SimRobot robot{entry.name, *id, platform::RobotChannels(entry.name), -1, nullptr, 0, true};
       robot.physics = physics->AddRobot(robot_description, entry.name, Eigen::Isometry3d::Identity(), stand);
       physics->SetRobotPoseOnCarpet(robot.physics, entry.X_FR.p.x(), entry.X_FR.p.y(), entry.X_FR.theta, stand);
       const Eigen::Vector4d tint = id->team == Team::kBlue ? Eigen::Vector4d(0.2, 0.3, 1.0, 1) : Eigen::Vector4d(1.0, 0.2, 0.2, 1);
-      robot.body = renderer->AddBody(robot_description, entry.name, tint);
+      cameras_setup.robots.push_back({entry.name, tint});
       robot.commands = &bus->Subscribe<uchile_msgs::joint_command_t>(
           robot.channels.joint_command, 8,
           [this](const auto& command) { return platform::CheckJointCommand(robot_model, command); });
       robots.push_back(std::move(robot));
     }
-    if (o.video) {
-      video = std::make_unique<VideoWriter>(fs::path(o.output_dir) / "overview.mp4", params.overview_width_px,
-                                            params.overview_height_px, 1.0 / (params.overview_period_ticks * kPeriod));
-    }
     if (o.camera_dump_every > 0) fs::create_directories(fs::path(o.output_dir) / "frames");
+    cameras_setup.field = field_description;
+    cameras_setup.ball = ball_description;
+    cameras_setup.robot = robot_description;
+    cameras_setup.camera_link = camera_link;
+    cameras_setup.camera = robot_model.camera;
+    cameras_setup.seed = o.seed ^ 0x9e3779b97f4a7c15ULL;  // a stream of its own, independent of the sensors'
+    cameras_setup.dump_every = o.camera_dump_every;
+    cameras_setup.dump_dir = fs::path(o.output_dir) / "frames";
+    if (o.video) {
+      cameras_setup.video_path = fs::path(o.output_dir) / "overview.mp4";
+      cameras_setup.video_width_px = params.overview_width_px;
+      cameras_setup.video_height_px = params.overview_height_px;
+      cameras_setup.video_frames_per_second = 1.0 / (params.overview_period_ticks * kPeriod);
+    }
+    cameras = std::make_unique<CameraPipeline>(std::move(cameras_setup));
     fs::create_directories(fs::path(o.output_dir) / "logs");
     for (const SimRobot& robot : robots) {
       for (const char* process : {"perceptual", "engine"}) {
@@ -290,9 +292,9 @@ struct Simulator::Impl {
     result->score_red = out->state.score[static_cast<std::size_t>(TeamIndex(Team::kRed))];
   }
 
-  void Sense(int64_t tick, int64_t utime, std::size_t index, SimRobot& robot, RgbImage* rgb) {
+  /// The robot's joint state, and its entry in the cameras' snapshot.
+  void Sense(int64_t tick, int64_t utime, std::size_t index, SimRobot& robot) {
     uchile_msgs::joint_state_t* state = &robot.state;
-    uchile_msgs::camera_frame_t* frame = &robot.frame;
     RobotSensors sensors;
     physics->ReadRobot(robot.physics, &sensors);
     state->utime = utime;
@@ -316,18 +318,12 @@ struct Simulator::Impl {
     state->num_ranges = static_cast<int8_t>(robot_model.ranges.size());
     state->range.assign(robot_model.ranges.size(), std::numeric_limits<float>::quiet_NaN());  // not simulated yet
 
+    WorldSnapshot::Robot& shot = snapshot.robots[index];
+    shot.X_FL = physics->LinkPoses(robot.physics);
     // Cameras are staggered over the camera period so each tick renders about the same.
-    robot.frame_due = (tick + static_cast<int64_t>(index)) % params.camera_period_ticks == 0;
-    if (!robot.frame_due) return;
-    const auto& X_WL = physics->LinkPoses(robot.physics);
-    renderer->SetVisible(robot.body, false);  // a robot does not see its own head from inside
-    renderer->RenderCamera(X_WL[camera_link], robot_model.camera, rgb);
-    renderer->SetVisible(robot.body, true);
-    if (options.camera_dump_every > 0 && robot.frames % options.camera_dump_every == 0) {
-      WritePng(*rgb, fs::path(options.output_dir) / "frames" / (robot.name + "_" + std::to_string(robot.frames) + ".png"));
-    }
-    camera_model->Apply(rgb, rng);
-    RgbToYuvPlanar(*rgb, frame);
+    shot.exposes = (tick + static_cast<int64_t>(index)) % params.camera_period_ticks == 0;
+    if (!shot.exposes) return;
+    uchile_msgs::camera_frame_t* frame = &shot.frame;
     frame->utime = utime;
     frame->frame_index = robot.frames++;
     frame->exposure_time = static_cast<float>(robot_model.camera.default_exposure_time);
@@ -339,13 +335,15 @@ struct Simulator::Impl {
     frame->body_pitch = static_cast<float>(std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))));
   }
 
-  void PublishSensors(const SimRobot& robot) {
+  /// The joint state of this tick and the camera frame exposed at the last one.
+  void PublishSensors(std::size_t index) {
+    const SimRobot& robot = robots[index];
     bus->Publish(robot.channels.joint_state, robot.state);
     clock->List(robot.name, robot.channels.joint_state);
     clock->Serve({robot.name, "engine"});
-    if (!robot.frame_due) return;
-    bus->Publish(robot.channels.camera, robot.frame);
-    clock->List(robot.name, robot.channels.camera);
+    if (index >= exposed.size() || !exposed[index]) return;
+    bus->Publish(robot.channels.camera, frames[index]);
+    clock->List(robot.name, robot.channels.camera, frames[index].utime);
     clock->Serve({robot.name, "perceptual"});
   }
 
@@ -396,14 +394,6 @@ struct Simulator::Impl {
     scene.ball = SceneBall{ball.p_WBall.head<2>(), ball.v_WBall_W.head<2>()};
     return scene;
   }
-
-  void RecordVideoFrame(RgbImage* overview) {
-    static const Eigen::Isometry3d X_FC = LookAt({0, -4.6, 3.4}, {0, 0, 0});
-    const CameraSpec spec = OverviewCamera(params.overview_width_px, params.overview_height_px, 1.2);
-    for (const SimRobot& robot : robots) renderer->SetLinkPoses(robot.body, physics->LinkPoses(robot.physics));
-    renderer->RenderCamera(X_FC, spec, overview);
-    video->Write(*overview);
-  }
 };
 
 Simulator::Simulator(const MatchOptions& options) : impl_(std::make_unique<Impl>(options)) {}
@@ -423,14 +413,7 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
   GameController::Output judged;
   uchile_msgs::game_state_t game_state{};
   uchile_msgs::ground_truth_t truth{};
-  RgbImage rgb, overview;
   const auto start = std::chrono::steady_clock::now();
-  auto ball_pose = [&s] {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = s.physics->ReadBall().p_WBall;
-    return X;
-  };
-  const BodyId ball_body = *s.renderer->FindBody("ball");
   for (int64_t tick = 0;; ++tick) {
     const int64_t utime = s.clock->utime();
     if (tick > 0) {
@@ -438,16 +421,19 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
       s.physics->Advance(kPeriod);
     }
     s.Judge(utime, &judged, &result);
-    s.renderer->SetLinkPoses(ball_body, {ball_pose()});
-    for (const SimRobot& robot : s.robots) s.renderer->SetLinkPoses(robot.body, s.physics->LinkPoses(robot.physics));
-    for (std::size_t i = 0; i < s.robots.size(); ++i) s.Sense(tick, utime, i, s.robots[i], &rgb);
-    for (const SimRobot& robot : s.robots) s.PublishSensors(robot);
+    if (tick > 0) s.cameras->Collect(&s.frames, &s.exposed);
+    s.snapshot.robots.resize(s.robots.size());  // the first snapshots come back empty
+    s.snapshot.X_FBall = Eigen::Isometry3d::Identity();
+    s.snapshot.X_FBall.translation() = s.physics->ReadBall().p_WBall;
+    for (std::size_t i = 0; i < s.robots.size(); ++i) s.Sense(tick, utime, i, s.robots[i]);
+    s.snapshot.video_frame = s.options.video && tick % s.params.overview_period_ticks == 0;
+    s.cameras->Submit(&s.snapshot);  // rendered while the processes compute and the physics steps
+    for (std::size_t i = 0; i < s.robots.size(); ++i) s.PublishSensors(i);
     if (tick % s.params.game_state_period_ticks == 0 || !judged.events.empty()) {
       GameStateToMessage(judged.state, utime, &game_state);
       s.bus->Publish(std::string(platform::kGameStateChannel), game_state);
     }
     s.PublishGroundTruth(utime, &truth);
-    if (s.video && tick % s.params.overview_period_ticks == 0) s.RecordVideoFrame(&overview);
 
     s.clock->PublishTick();
     s.clock->AwaitAcks();
@@ -465,7 +451,7 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
   s.clock->PublishEnd();
   s.processes.AwaitExit(5000);
   SaveScene(s.FinalScene(), fs::path(s.options.output_dir) / "final_scene.yaml");
-  if (s.video) s.video->Close();
+  s.cameras->Close();
   return result;
 }
 
