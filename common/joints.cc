@@ -23,4 +23,14 @@ std::optional<Joint> JointFromName(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view LegName(Leg leg) {
+  switch (leg) {
+    case Leg::kFrontLeft: return "front_left";
+    case Leg::kFrontRight: return "front_right";
+    case Leg::kRearLeft: return "rear_left";
+    case Leg::kRearRight: return "rear_right";
+  }
+  return "?";
+}
+
 }  // namespace uchile

@@ -58,7 +58,7 @@ class ChainReader {
   }
 
   LegChain Leg(uchile::Leg leg) const {
-    const std::string prefix = LegName(leg);
+    const std::string prefix(LegName(leg));
     LegChain chain;
     const auto rotator = Revolute(prefix + "_rotator", "body", &chain.rotator);
     const auto abductor = Revolute(prefix + "_abductor", rotator->child_link_name, &chain.abductor);
@@ -123,16 +123,6 @@ class ChainReader {
 };
 
 }  // namespace
-
-std::string LegName(Leg leg) {
-  switch (leg) {
-    case Leg::kFrontLeft: return "front_left";
-    case Leg::kFrontRight: return "front_right";
-    case Leg::kRearLeft: return "rear_left";
-    case Leg::kRearRight: return "rear_right";
-  }
-  return "?";
-}
 
 RobotKinematics RobotKinematics::Load(const fs::path& urdf_file) {
   const ChainReader reader(urdf_file);

@@ -28,22 +28,6 @@
 
 namespace uchile {
 
-enum class Leg : int { kFrontLeft, kFrontRight, kRearLeft, kRearRight };
-inline constexpr std::size_t kNumLegs = 4;
-inline constexpr std::array<Leg, kNumLegs> kLegs = {Leg::kFrontLeft, Leg::kFrontRight, Leg::kRearLeft,
-                                                    Leg::kRearRight};
-
-constexpr std::size_t Index(Leg leg) { return static_cast<std::size_t>(leg); }
-constexpr bool IsFront(Leg leg) { return leg == Leg::kFrontLeft || leg == Leg::kFrontRight; }
-constexpr bool IsLeft(Leg leg) { return leg == Leg::kFrontLeft || leg == Leg::kRearLeft; }
-/// The leg's rotator (J1), abductor (J2) and knee (J3), in that order.
-constexpr std::array<Joint, 3> LegJoints(Leg leg) {
-  const int first = static_cast<int>(Joint::kFrontLeftRotator) + 3 * static_cast<int>(leg);
-  return {static_cast<Joint>(first), static_cast<Joint>(first + 1), static_cast<Joint>(first + 2)};
-}
-/// "front_left", ...
-std::string LegName(Leg leg);
-
 /// A revolute joint as the URDF gives it: at angle q the child link's frame
 /// is X_PJ * Rotation(q about axis) in the parent link's frame.
 struct KinematicJoint {

@@ -4,6 +4,7 @@
 #   render/   OSMesa cameras: robot cameras (YUV), class images, overview
 #   game/     game controller (2005 four-legged rules) and scenes
 #   app/      the simulator process and the match runner
+#   trial/    one robot in the physics, driven frame by frame (no processes)
 # The 2005 field and the ball, built from models/field/field_2005.yaml.
 add_library(uchile_sim_field model/field.cc)
 target_include_directories(uchile_sim_field PUBLIC ${PROJECT_SOURCE_DIR})
@@ -15,3 +16,9 @@ foreach(part model physics render game app)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# trial: one robot in the physics, frame by frame, without processes (motion
+# tests, gait and kick tuning, the learning interface).
+add_library(uchile_sim_trial trial/trial.cc)
+target_include_directories(uchile_sim_trial PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uchile_sim_trial PUBLIC uchile_sim_physics uchile_sim_model uchile_sim_field PRIVATE uchile_warnings)

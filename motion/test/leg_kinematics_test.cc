@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(BothModelsAllLegs, LegInverseTest,
                                             ::testing::Values(Leg::kFrontLeft, Leg::kFrontRight, Leg::kRearLeft,
                                                               Leg::kRearRight)),
                          [](const auto& info) {
-                           std::string name = std::get<0>(info.param) + "_" + LegName(std::get<1>(info.param));
+                           std::string name = std::get<0>(info.param) + "_" + std::string(LegName(std::get<1>(info.param)));
                            return std::regex_replace(name, std::regex("[^A-Za-z0-9]"), "");
                          });
 

@@ -64,9 +64,6 @@
 
 namespace uchile::sim {
 
-/// Legs in the order of the paw switches (models/*/interface.yaml).
-enum class Leg : int { kFrontLeft, kFrontRight, kRearLeft, kRearRight };
-inline constexpr std::size_t kNumLegs = 4;
 
 /// What a robot's sensors read after the last Step()/Advance().
 struct RobotSensors {
