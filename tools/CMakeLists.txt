@@ -21,3 +21,4 @@ add_test(NAME mesh_generator.committed_meshes_match_the_generator
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_generator/generate_meshes.py --check)
 set_tests_properties(mesh_generator.committed_meshes_match_the_generator PROPERTIES
   LABELS "tools;unit" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+add_subdirectory(walk_tuner)
