@@ -1,13 +1,16 @@
 // The engine process: motion + strategy, one tick per 8 ms motion frame.
-// Reads the joint state, runs motion (for now the safe posture) and publishes
-// the joint command and the odometry with the body inclination. Strategy and
-// the motion engine join the pipeline in their issues.
+// Reads the joint state, estimates the body's inclination, asks the motion
+// engine for the frame's joint references (the requests come from the motion
+// script until strategy makes them) and publishes the joint command and the
+// odometry with the inclination.
 
 #include <cstring>
 
 #include "apps/process_setup.h"
+#include "common/kinematics.h"
 #include "motion/inclination_estimator.h"
-#include "motion/safe_posture.h"
+#include "motion/motion_engine.h"
+#include "motion/motion_script.h"
 #include "platform/message_checks.h"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
@@ -33,13 +36,19 @@ int EngineMain(int argc, char** argv) {
 
   // Modules, in the order they run.
   motion::InclinationEstimator inclination(process.Load<motion::InclinationEstimator::Params>("inclination_estimator"));
-  motion::SafePosture posture(model, process.Load<motion::SafePosture::Params>("safe_posture"));
+  const RobotKinematics kinematics = RobotKinematics::Load(model);
+  motion::MotionEngine motion(model, kinematics, process.Load<motion::MotionEngine::Params>("motion_engine"),
+                              process.options().config_dir);
+  motion::MotionScript script(process.Load<motion::MotionScript::Params>("motion_script"));
+  script.Bind(motion.library(), "motion_script");
+  process.Log("gait " + motion.gait().source + ", " + std::to_string(motion.library().all().size()) +
+              " itineraries");
   process.LogParameterOrigins();
 
   // Representations, sized once: nothing in the loop allocates for them.
   JointArray<double> measured{};
   motion::InclinationEstimator::Output body{};
-  motion::SafePosture::Output references{};
+  motion::MotionEngine::Output references{};
   uchile_msgs::joint_command_t command{};
   command.num_joints = static_cast<int8_t>(kNumJoints);
   command.position.resize(kNumJoints);
@@ -66,21 +75,33 @@ int EngineMain(int argc, char** argv) {
     }
     if (const auto* estimate = runtime.Input(localization)) belief = *estimate;
 
-    if (posture.Update({sensors.joint_state ? &measured : nullptr, dt}, &references)) {
+    motion::MotionEngine::Inputs motion_in;
+    motion_in.measured_position = sensors.joint_state ? &measured : nullptr;
+    motion_in.body_roll = body.roll;
+    motion_in.body_pitch = body.pitch;
+    motion_in.dt = dt;
+    const double time = static_cast<double>(sensors.utime) * 1e-6;  // [s] simulated, from the first tick
+    if (motion.Update(script.At(time), motion_in, &references)) {
       command.utime = sensors.utime;
       for (std::size_t i = 0; i < kNumJoints; ++i) {
         command.position[i] = static_cast<float>(references.position.values[i]);
-        command.p_gain[i] = static_cast<float>(references.p_gain);
-        command.i_gain[i] = static_cast<float>(references.i_gain);
-        command.d_gain[i] = static_cast<float>(references.d_gain);
+        command.p_gain[i] = static_cast<float>(references.p_gain.values[i]);
+        command.i_gain[i] = static_cast<float>(references.i_gain.values[i]);
+        command.d_gain[i] = static_cast<float>(references.d_gain.values[i]);
       }
       process.robot().Write(command);  // refused until the robot has been sensed
     }
 
-    // The robot does not walk yet: it stays at the origin of O.
     odometry.utime = sensors.utime;
+    odometry.x = references.x;
+    odometry.y = references.y;
+    odometry.theta = references.theta;
+    odometry.dx = static_cast<float>(references.delta.x);
+    odometry.dy = static_cast<float>(references.delta.y);
+    odometry.dtheta = static_cast<float>(references.delta.theta);
     odometry.body_roll = static_cast<float>(body.roll);
     odometry.body_pitch = static_cast<float>(body.pitch);
+    odometry.body_height = static_cast<float>(references.body_height);
     runtime.Publish(process.channels().odometry, odometry);
     process.robot().EndTick();
   }

@@ -79,6 +79,19 @@ ParamReader& ParamReader::Child(std::string_view key) {
   return children_.emplace_back(ParamReader(child, source_, std::move(path)));
 }
 
+std::vector<ParamReader*> ParamReader::Items(std::string_view key) {
+  if (!Has(key)) throw ConfigError(Where(key) + ": required list is missing");
+  YAML::Node list = Get(key);
+  if (!list.IsSequence()) throw ConfigError(Where(key) + ": expected a list");
+  std::vector<ParamReader*> items;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = (path_.empty() ? "" : path_ + ".") + std::string(key) + "[" + std::to_string(i) + "]";
+    if (!list[i].IsMap()) throw ConfigError(source_ + ": " + path + ": expected a mapping of keys to values");
+    items.push_back(&children_.emplace_back(ParamReader(list[i], source_, path)));
+  }
+  return items;
+}
+
 void ParamReader::Finish() const {
   for (const auto& key : Keys()) {
     if (!read_.contains(key)) throw ConfigError(Where(key) + ": unknown key");

@@ -66,6 +66,10 @@ class ParamReader {
   /// The nested mapping at `key` (which must exist and be a mapping). Its keys
   /// are checked by this reader's Finish().
   ParamReader& Child(std::string_view key);
+  /// The mappings of the list at `key` (which must exist and be a list of
+  /// mappings), as readers whose keys this reader's Finish() checks; their
+  /// messages name them "key[i]".
+  std::vector<ParamReader*> Items(std::string_view key);
 
   bool Has(std::string_view key) const;
   /// Keys of the mapping in file order.

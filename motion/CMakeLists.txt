@@ -1,6 +1,7 @@
 # motion: what drives the joints in the 8 ms loop. So far the safe posture and
 # the body inclination estimate; the motion engine and walk come next.
-add_library(uchile_motion safe_posture.cc inclination_estimator.cc leg_kinematics.cc microinstruction.cc gait.cc walk.cc)
+add_library(uchile_motion safe_posture.cc inclination_estimator.cc leg_kinematics.cc microinstruction.cc gait.cc walk.cc
+  head_control.cc itinerary.cc motion_engine.cc motion_script.cc)
 target_include_directories(uchile_motion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uchile_motion PUBLIC uchile_common PRIVATE uchile_warnings)
 add_subdirectory(test)

@@ -26,6 +26,12 @@ ParametricWalk::ParametricWalk(const RobotKinematics& kinematics, const Gait& ga
 
 void ParametricWalk::SetGait(const Gait& gait) { gait_ = gait; }
 
+void ParametricWalk::Reset() {
+  status_ = {};
+  stepping_ = false;
+  phase_ = gait_.air_fraction;  // an instant with all four paws down
+}
+
 Eigen::Vector3d ParametricWalk::OperationPoint(Leg leg) const {
   const LocusEnd& end = IsFront(leg) ? gait_.front : gait_.rear;
   return {end.x, IsLeft(leg) ? end.y : -end.y, end.z};

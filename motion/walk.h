@@ -50,6 +50,8 @@ class ParametricWalk {
  public:
   ParametricWalk(const RobotKinematics& kinematics, const Gait& gait);
 
+  /// Standing at the operation points, the command zero (after a get-up).
+  void Reset();
   /// A new gait (reloaded file, another motion state), from the next frame.
   void SetGait(const Gait& gait);
   const Gait& gait() const { return gait_; }

@@ -22,3 +22,6 @@ endforeach()
 add_library(uchile_sim_trial trial/trial.cc)
 target_include_directories(uchile_sim_trial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uchile_sim_trial PUBLIC uchile_sim_physics uchile_sim_model uchile_sim_field PRIVATE uchile_warnings)
+# The engine's motion loop on the trial (tests, walk-probe, the learning interface).
+add_library(uchile_sim_motion_trial INTERFACE)
+target_link_libraries(uchile_sim_motion_trial INTERFACE uchile_sim_trial uchile_motion)

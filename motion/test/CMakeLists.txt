@@ -3,3 +3,8 @@ uchile_add_test(safe_posture_test SOURCES safe_posture_test.cc LABELS motion uni
 uchile_add_test(inclination_estimator_test SOURCES inclination_estimator_test.cc LABELS motion unit LIBS uchile_motion)
 
 uchile_add_test(leg_kinematics_test SOURCES leg_kinematics_test.cc LABELS motion unit LIBS uchile_motion)
+
+# Motion in UCHILSIM's physics (the Trial rig, no processes): walking goals,
+# speed range, odometry drift.
+uchile_add_test(walk_simulation_test SOURCES walk_simulation_test.cc LABELS motion integration
+  LIBS uchile_sim_motion_trial)

@@ -91,8 +91,8 @@ INSTANTIATE_TEST_SUITE_P(BothModelsAllLegs, LegInverseTest,
                          ::testing::Combine(::testing::Values("ERS-7", "ERS-210"),
                                             ::testing::Values(Leg::kFrontLeft, Leg::kFrontRight, Leg::kRearLeft,
                                                               Leg::kRearRight)),
-                         [](const auto& info) {
-                           std::string name = std::get<0>(info.param) + "_" + std::string(LegName(std::get<1>(info.param)));
+                         [](const auto& test) {
+                           std::string name = std::get<0>(test.param) + "_" + std::string(LegName(std::get<1>(test.param)));
                            return std::regex_replace(name, std::regex("[^A-Za-z0-9]"), "");
                          });
 
@@ -128,7 +128,9 @@ TEST(LookAtTest, PointsTheOpticalAxisAtPointsOnTheField) {
         EXPECT_GE(solution.q[0], head.tilt.limits.min_position);
         EXPECT_LE(solution.q[1], head.pan.limits.max_position);
         EXPECT_LE(solution.q[2], head.third.limits.max_position);
-        if (!head.third_is_pitch) EXPECT_EQ(solution.q[2], 0);
+        if (!head.third_is_pitch) {
+          EXPECT_EQ(solution.q[2], 0);
+        }
       }
     }
   }
