@@ -38,6 +38,7 @@ Eigen::Vector3d ParametricWalk::OperationPoint(Leg leg) const {
 }
 
 WalkCommand ParametricWalk::Internal(const WalkCommand& c) const {
+  if (c.zero()) return {};  // stopping: the drift is not worth correcting
   const Gait::Calibration& k = gait_.calibration;
   return {(c.forward - k.drift[0]) / k.gain[0], (c.left - k.drift[1]) / k.gain[1], (c.turn - k.drift[2]) / k.gain[2]};
 }

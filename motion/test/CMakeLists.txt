@@ -8,3 +8,7 @@ uchile_add_test(leg_kinematics_test SOURCES leg_kinematics_test.cc LABELS motion
 # speed range, odometry drift.
 uchile_add_test(walk_simulation_test SOURCES walk_simulation_test.cc LABELS motion integration
   LIBS uchile_sim_motion_trial)
+uchile_add_test(motion_engine_test SOURCES motion_engine_test.cc LABELS motion unit LIBS uchile_motion)
+# Its own program: it replaces the global operator new to count allocations.
+uchile_add_test(motion_engine_allocation_test SOURCES motion_engine_allocation_test.cc LABELS motion unit
+  LIBS uchile_motion)
