@@ -137,18 +137,21 @@ void BM_RobotCameraFullField(benchmark::State& state) {
   const double baseline = ClearOnlySeconds(TheScene().renderer, camera);
   RgbImage image;
   int frame = 0;
-  long links_drawn = 0;
+  long links_drawn = 0, links_coarse = 0;
   const auto start = Clock::now();
   for (auto _ : state) {
     scene.renderer.RenderCamera(Scene::CameraPose(frame++), camera, &image);
     links_drawn += scene.renderer.GetStats().links_drawn;
+    links_coarse += scene.renderer.GetStats().links_coarse;
     benchmark::DoNotOptimize(image.pixels.data());
   }
   Report(state, start, baseline);
-  // Links in view per frame (field 1, ball 1, an ERS-7 20), after frustum culling.
-  state.counters["links_drawn"] =
-      static_cast<double>(links_drawn) /
+  // Links in view per frame (field 1, ball 1, an ERS-7 20), after frustum
+  // culling, and of those drawn coarse.
+  const auto frames =
       static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  state.counters["links_drawn"] = static_cast<double>(links_drawn) / frames;
+  state.counters["links_coarse"] = static_cast<double>(links_coarse) / frames;
 }
 BENCHMARK(BM_RobotCameraFullField)
     ->ArgNames({"supersampling", "robots"})

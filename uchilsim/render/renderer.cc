@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -226,6 +227,31 @@ std::string GeometryKey(const Geometry& g) {
   return key.str();
 }
 
+// A box in G with the mesh's projected areas along the three axes of G,
+// centred on its bounding box: at a few pixels it covers about as many pixels
+// as the mesh from any side, where the bounding box would cover more (a
+// tapered leg fills about half of its). Flat meshes get their bounding box.
+TriangleSoup EquivalentBox(const TriangleSoup& soup) {
+  Eigen::Vector3d projected = Eigen::Vector3d::Zero();  // area seen along x, y, z
+  for (std::size_t t = 0; t < soup.size(); ++t) {
+    const Eigen::Map<const Eigen::Vector3f> p0(&soup.positions[9 * t]),
+        p1(&soup.positions[9 * t + 3]), p2(&soup.positions[9 * t + 6]);
+    projected += 0.5 * (p1 - p0).cross(p2 - p0).cast<double>().cwiseAbs();
+  }
+  if (soup.closed) projected /= 2;  // a closed surface covers each point twice
+  Eigen::Vector3d size = soup.max - soup.min;
+  if (projected.minCoeff() > 1e-12) {
+    const double x = projected.x(), y = projected.y(), z = projected.z();
+    size = Eigen::Vector3d(std::sqrt(y * z / x), std::sqrt(x * z / y), std::sqrt(x * y / z));
+  }
+  TriangleSoup box = TessellateBox(size, std::numeric_limits<double>::infinity());
+  const Eigen::Vector3f centre = ((soup.min + soup.max) / 2).cast<float>();
+  for (std::size_t i = 0; i < box.positions.size(); ++i) box.positions[i] += centre[i % 3];
+  box.min += centre.cast<double>();
+  box.max += centre.cast<double>();
+  return box;
+}
+
 }  // namespace
 
 RenderMode RenderModeFromName(const std::string& name) {
@@ -240,9 +266,14 @@ RenderMode RenderModeFromName(const std::string& name) {
 struct Renderer::Impl {
   // One geometry, tessellated or loaded once and shared by every visual that
   // uses it: unique vertices (position, normal) and triangles as indices.
-  struct GeometryData {
+  struct IndexedTriangles {
     std::vector<Eigen::Vector3f> positions, normals;
     std::vector<std::uint32_t> indices;
+  };
+  struct GeometryData {
+    IndexedTriangles full;
+    // Meshes: their EquivalentBox, drawn when the link is small in the image.
+    std::optional<IndexedTriangles> coarse;
     Eigen::Vector3d min, max;  // bounding box in G
     bool closed = true;
     GLuint box_edges = 0;  // display list: the 12 edges of the bounding box
@@ -260,9 +291,16 @@ struct Renderer::Impl {
   // culled, lit from both sides): one draw call per link and kind. Also a
   // display list of its visuals' bounding boxes and a sphere bounding it all
   // in L for frustum culling.
-  struct LinkDraw {
+  struct LinkBuffers {
     GLuint vertices = 0, indices = 0;
     GLsizei closed_indices = 0, open_indices = 0;
+  };
+  // Three versions: `solid` (boxes as 12 triangles: the lit and class passes),
+  // `gridded` (boxes gridded: wireframe and points) and `coarse` (meshes as
+  // equivalent boxes; only if the link has a mesh).
+  struct LinkDraw {
+    LinkBuffers solid, gridded, coarse;
+    bool has_coarse = false;
     GLuint boxes = 0;
     Eigen::Vector3d p_LCentre = Eigen::Vector3d::Zero();
     double radius = -1;  // < 0: nothing to draw
@@ -285,7 +323,7 @@ struct Renderer::Impl {
   std::vector<GLuint> buffers;        // every buffer object made
   std::vector<std::uint8_t> samples;  // supersampled RGB before the box filter
   long triangles = 0;
-  int links_drawn = 0, links_culled = 0;  // in the last frame
+  int links_drawn = 0, links_culled = 0, links_coarse = 0;  // in the last frame
 
   explicit Impl(const RendererOptions& o) : options(o) {
     if (options.width_px <= 0 || options.height_px <= 0) {
@@ -295,7 +333,9 @@ struct Renderer::Impl {
       throw std::runtime_error("Renderer: supersampling must be 1 to 4, got " +
                                std::to_string(options.supersampling));
     }
-    if (!(options.box_cell > 0)) throw std::runtime_error("Renderer: box_cell must be positive");
+    if (!(options.box_cell > 0) || !(options.solid_box_cell > 0)) {
+      throw std::runtime_error("Renderer: box_cell and solid_box_cell must be positive");
+    }
     context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (context == nullptr) throw std::runtime_error("Renderer: OSMesaCreateContextExt failed");
     Bind(options.width_px, options.height_px);
@@ -376,13 +416,37 @@ struct Renderer::Impl {
     return id;
   }
 
-  const GeometryData& GeometryFor(const Geometry& g) {
-    const std::string key = GeometryKey(g);
+  // Identical vertices (position and normal) are shared, so that each is
+  // transformed and lit once per draw.
+  static IndexedTriangles Indexed(const TriangleSoup& soup) {
+    IndexedTriangles out;
+    std::map<std::array<float, 6>, std::uint32_t> index_of;
+    for (std::size_t i = 0; i < soup.positions.size(); i += 3) {
+      const std::array<float, 6> vertex{soup.positions[i],     soup.positions[i + 1],
+                                        soup.positions[i + 2], soup.normals[i],
+                                        soup.normals[i + 1],   soup.normals[i + 2]};
+      const auto [it, added] =
+          index_of.emplace(vertex, static_cast<std::uint32_t>(out.positions.size()));
+      if (added) {
+        out.positions.emplace_back(vertex[0], vertex[1], vertex[2]);
+        out.normals.emplace_back(vertex[3], vertex[4], vertex[5]);
+      }
+      out.indices.push_back(it->second);
+    }
+    return out;
+  }
+
+  // Boxes come in two tessellations: `gridded` for the wireframe and point
+  // modes, else 2 triangles per face (a gridded carpet costs about half the
+  // field's render time on llvmpipe and looks the same when filled and flat lit).
+  const GeometryData& GeometryFor(const Geometry& g, bool gridded) {
+    const bool grid_box = gridded && g.type == Geometry::Type::kBox;
+    const std::string key = GeometryKey(g) + (grid_box ? " gridded" : "");
     if (auto it = geometries.find(key); it != geometries.end()) return it->second;
     TriangleSoup soup;
     switch (g.type) {
       case Geometry::Type::kBox:
-        soup = TessellateBox(g.box_size, options.box_cell);
+        soup = TessellateBox(g.box_size, grid_box ? options.box_cell : options.solid_box_cell);
         break;
       case Geometry::Type::kSphere:
         soup = TessellateSphere(g.radius, options.sphere_slices, options.sphere_stacks);
@@ -399,21 +463,8 @@ struct Renderer::Impl {
     out.min = soup.min;
     out.max = soup.max;
     triangles += static_cast<long>(soup.size());
-    // Identical vertices (position and normal) are shared, so that each is
-    // transformed and lit once per draw.
-    std::map<std::array<float, 6>, std::uint32_t> index_of;
-    for (std::size_t i = 0; i < soup.positions.size(); i += 3) {
-      const std::array<float, 6> vertex{soup.positions[i],     soup.positions[i + 1],
-                                        soup.positions[i + 2], soup.normals[i],
-                                        soup.normals[i + 1],   soup.normals[i + 2]};
-      const auto [it, added] =
-          index_of.emplace(vertex, static_cast<std::uint32_t>(out.positions.size()));
-      if (added) {
-        out.positions.emplace_back(vertex[0], vertex[1], vertex[2]);
-        out.normals.emplace_back(vertex[3], vertex[4], vertex[5]);
-      }
-      out.indices.push_back(it->second);
-    }
+    out.full = Indexed(soup);
+    if (g.type == Geometry::Type::kMesh) out.coarse = Indexed(EquivalentBox(soup));
     out.box_edges = NewList();
     glNewList(out.box_edges, GL_COMPILE);
     glBegin(GL_LINES);
@@ -436,25 +487,23 @@ struct Renderer::Impl {
     return geometries.emplace(key, std::move(out)).first->second;
   }
 
-  // Merges `visuals` of one link (tint applied) into its buffers.
-  LinkDraw MakeLink(const std::vector<Visual>& visuals) {
-    LinkDraw link;
-    if (visuals.empty()) return link;
+  enum class Version { kSolid, kGridded, kCoarse };
+
+  // Merges `visuals` of one link (tint applied) into one vertex and one index
+  // buffer of the given version.
+  LinkBuffers Upload(const std::vector<Visual>& visuals, Version version) {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> closed_indices, open_indices;
-    std::vector<Eigen::Vector3d> corners_L;
-    for (const Visual& v : visuals)
-      GeometryFor(v.geometry);  // makes display lists: not inside another
-    link.boxes = NewList();
-    glNewList(link.boxes, GL_COMPILE);
     for (const Visual& v : visuals) {
-      const GeometryData& g = GeometryFor(v.geometry);
+      const GeometryData& g = GeometryFor(v.geometry, version == Version::kGridded);
+      const bool coarse = version == Version::kCoarse && g.coarse;
+      const IndexedTriangles& t = coarse ? *g.coarse : g.full;
       const auto base = static_cast<std::uint32_t>(vertices.size());
       const Eigen::Isometry3f X_LG = v.X_LG.cast<float>();
-      for (std::size_t i = 0; i < g.positions.size(); ++i) {
+      for (std::size_t i = 0; i < t.positions.size(); ++i) {
         Vertex vertex{};
-        const Eigen::Vector3f p_L = X_LG * g.positions[i];
-        const Eigen::Vector3f n_L = X_LG.linear() * g.normals[i];
+        const Eigen::Vector3f p_L = X_LG * t.positions[i];
+        const Eigen::Vector3f n_L = X_LG.linear() * t.normals[i];
         for (int k = 0; k < 3; ++k) {
           vertex.position[k] = p_L[k];
           vertex.normal[k] = n_L[k];
@@ -466,8 +515,40 @@ struct Renderer::Impl {
         vertex.class_rgba[3] = 255;
         vertices.push_back(vertex);
       }
-      std::vector<std::uint32_t>& indices = g.closed ? closed_indices : open_indices;
-      for (std::uint32_t index : g.indices) indices.push_back(base + index);
+      // An equivalent box is closed even where its mesh is not.
+      std::vector<std::uint32_t>& indices = g.closed || coarse ? closed_indices : open_indices;
+      for (std::uint32_t index : t.indices) indices.push_back(base + index);
+    }
+    LinkBuffers uploaded;
+    uploaded.closed_indices = static_cast<GLsizei>(closed_indices.size());
+    uploaded.open_indices = static_cast<GLsizei>(open_indices.size());
+    closed_indices.insert(closed_indices.end(), open_indices.begin(), open_indices.end());
+    uploaded.vertices =
+        NewBuffer(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data());
+    uploaded.indices =
+        NewBuffer(GL_ELEMENT_ARRAY_BUFFER, closed_indices.size() * sizeof(std::uint32_t),
+                  closed_indices.data());
+    return uploaded;
+  }
+
+  LinkDraw MakeLink(const std::vector<Visual>& visuals) {
+    LinkDraw link;
+    if (visuals.empty()) return link;
+    bool has_box = false;
+    for (const Visual& v : visuals) {
+      GeometryFor(v.geometry, false);  // makes display lists: not inside another
+      GeometryFor(v.geometry, true);
+      has_box |= v.geometry.type == Geometry::Type::kBox;
+      link.has_coarse |= v.geometry.type == Geometry::Type::kMesh;
+    }
+    link.solid = Upload(visuals, Version::kSolid);
+    link.gridded = has_box ? Upload(visuals, Version::kGridded) : link.solid;
+    if (link.has_coarse) link.coarse = Upload(visuals, Version::kCoarse);
+    std::vector<Eigen::Vector3d> corners_L;
+    link.boxes = NewList();
+    glNewList(link.boxes, GL_COMPILE);
+    for (const Visual& v : visuals) {
+      const GeometryData& g = GeometryFor(v.geometry, false);
       for (int bits = 0; bits < 8; ++bits) {
         const Eigen::Vector3d p_G((bits & 1) ? g.max.x() : g.min.x(),
                                   (bits & 2) ? g.max.y() : g.min.y(),
@@ -482,12 +563,6 @@ struct Renderer::Impl {
       glPopMatrix();
     }
     glEndList();
-    link.closed_indices = static_cast<GLsizei>(closed_indices.size());
-    link.open_indices = static_cast<GLsizei>(open_indices.size());
-    closed_indices.insert(closed_indices.end(), open_indices.begin(), open_indices.end());
-    link.vertices = NewBuffer(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data());
-    link.indices = NewBuffer(GL_ELEMENT_ARRAY_BUFFER, closed_indices.size() * sizeof(std::uint32_t),
-                             closed_indices.data());
     Eigen::Vector3d lo = corners_L[0], hi = corners_L[0];
     for (const Eigen::Vector3d& p : corners_L) {
       lo = lo.cwiseMin(p);
@@ -552,7 +627,9 @@ struct Renderer::Impl {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
-  void Draw(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, Pass pass) {
+  // `supersampling`: rendered pixels per image pixel, for the coarse threshold.
+  void Draw(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, Pass pass,
+            int supersampling = 1) {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     const double near = options.near_clip;
@@ -605,28 +682,48 @@ struct Renderer::Impl {
       return false;
     };
 
+    // Coarse links: the bounding sphere's projected diameter, at most
+    // 2 f r / (z - r), below the threshold (lit and class passes only).
+    const bool may_coarsen =
+        (pass == Pass::kLit || pass == Pass::kClasses) && options.coarse_link_px > 0;
+    const double focal_px = std::max(camera.width_px / 2.0 / std::tan(camera.horizontal_fov / 2),
+                                     camera.height_px / 2.0 / std::tan(camera.vertical_fov / 2));
+    const double coarse_px = options.coarse_link_px * supersampling;
+    auto coarse = [&](const Eigen::Vector3d& p_C, double r) {
+      const double depth = p_C.z() - r;
+      return depth > options.near_clip && 2 * focal_px * r < coarse_px * depth;
+    };
+
     constexpr auto kStride = static_cast<GLsizei>(sizeof(Vertex));
     auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
     links_drawn = 0;
     links_culled = 0;
+    links_coarse = 0;
     for (const Body& body : bodies) {
       if (!body.visible) continue;
       for (std::size_t l = 0; l < body.links.size(); ++l) {
         const LinkDraw& link = body.links[l];
         if (link.radius < 0) continue;
-        if (outside(X_CF * (body.X_FL[l] * link.p_LCentre), link.radius)) {
+        const Eigen::Vector3d p_CCentre = X_CF * (body.X_FL[l] * link.p_LCentre);
+        if (outside(p_CCentre, link.radius)) {
           ++links_culled;
           continue;
         }
         ++links_drawn;
+        const bool draw_coarse = may_coarsen && link.has_coarse && coarse(p_CCentre, link.radius);
+        links_coarse += draw_coarse ? 1 : 0;
+        const LinkBuffers& drawn = draw_coarse ? link.coarse
+                                   : pass == Pass::kWireframe || pass == Pass::kPoints
+                                       ? link.gridded
+                                       : link.solid;
         const Eigen::Matrix4d X_FL = body.X_FL[l].matrix();
         glPushMatrix();
         glMultMatrixd(X_FL.data());
         if (pass == Pass::kBoxes) {
           glCallList(link.boxes);
         } else {
-          glBindBuffer(GL_ARRAY_BUFFER, link.vertices);
-          glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, link.indices);
+          glBindBuffer(GL_ARRAY_BUFFER, drawn.vertices);
+          glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, drawn.indices);
           glVertexPointer(3, GL_FLOAT, kStride, offset(offsetof(Vertex, position)));
           if (lit) glNormalPointer(GL_FLOAT, kStride, offset(offsetof(Vertex, normal)));
           if (pass == Pass::kClasses) {
@@ -634,15 +731,15 @@ struct Renderer::Impl {
           } else {
             glColorPointer(4, GL_UNSIGNED_BYTE, kStride, offset(offsetof(Vertex, rgba)));
           }
-          if (link.closed_indices > 0) {
-            glDrawElements(GL_TRIANGLES, link.closed_indices, GL_UNSIGNED_INT, nullptr);
+          if (drawn.closed_indices > 0) {
+            glDrawElements(GL_TRIANGLES, drawn.closed_indices, GL_UNSIGNED_INT, nullptr);
           }
-          if (link.open_indices > 0) {  // open meshes: not culled, lit from both sides
+          if (drawn.open_indices > 0) {  // open meshes: not culled, lit from both sides
             glDisable(GL_CULL_FACE);
             if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
             glDrawElements(
-                GL_TRIANGLES, link.open_indices, GL_UNSIGNED_INT,
-                offset(static_cast<std::size_t>(link.closed_indices) * sizeof(std::uint32_t)));
+                GL_TRIANGLES, drawn.open_indices, GL_UNSIGNED_INT,
+                offset(static_cast<std::size_t>(drawn.closed_indices) * sizeof(std::uint32_t)));
             if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
             if (cull) glEnable(GL_CULL_FACE);
           }
@@ -713,7 +810,7 @@ void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& cam
                                                      : Pass::kBoxes;
   glLineWidth(static_cast<GLfloat>(s));
   glPointSize(static_cast<GLfloat>(2 * s));
-  impl_->Draw(X_FC, rendered, pass);
+  impl_->Draw(X_FC, rendered, pass, s);
   image->Resize(camera.width_px, camera.height_px);
   if (s == 1) {
     Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());
@@ -768,6 +865,7 @@ Renderer::Stats Renderer::GetStats() const {
   for (const auto& [key, g] : impl_->geometries) stats.open_geometries += g.closed ? 0 : 1;
   stats.links_drawn = impl_->links_drawn;
   stats.links_culled = impl_->links_culled;
+  stats.links_coarse = impl_->links_coarse;
   return stats;
 }
 

@@ -14,17 +14,20 @@
 // in pixel units where pixel (i, j) covers [i, i+1) x [j, j+1), so its centre
 // is at (i + 0.5, j + 0.5). Row 0 of an image is the top row.
 //
-// Geometry: boxes (faces gridded, RendererOptions::box_cell), spheres and
-// cylinders are tessellated here; meshes (OBJ, anything assimp reads) are
-// loaded with their normals (generated if absent) and scaled by mesh_scale.
-// Each geometry is tessellated or read once and shared by every body. Colour
-// comes from Visual::rgba (a mesh's own material colours are ignored).
-// AddBody merges each link's visuals into one vertex and one index buffer
-// (OpenGL 1.5 buffer objects, X_LG and colours baked in), so a frame costs one
-// draw call per visible link. Closed surfaces (primitives, and meshes found
+// Geometry: boxes (faces gridded: RendererOptions::box_cell for wireframe and
+// points, solid_box_cell otherwise), spheres and cylinders are tessellated here; meshes (OBJ,
+// anything assimp reads) are loaded with their normals (generated if absent) and scaled by
+// mesh_scale. Each geometry is tessellated or read once and shared by every body. Colour comes from
+// Visual::rgba (a mesh's own material colours are ignored). AddBody merges each link's visuals into
+// one vertex and one index buffer (OpenGL 1.5 buffer objects, X_LG and colours baked in), so a
+// frame costs one draw call per visible link. Closed surfaces (primitives, and meshes found
 // watertight and wound outward at load) have their back faces culled; open
 // meshes are drawn two-sided. Links whose bounding sphere lies outside the
-// camera's view are skipped (frustum culling).
+// camera's view are skipped (frustum culling). Links that span fewer than
+// RendererOptions::coarse_link_px pixels are drawn with each mesh replaced by
+// a box of the same projected areas (level of detail), in camera and class
+// images alike: far robots keep their pixel count and class to a pixel or two
+// (test CoarseLinks.*); primitives (the ball) are always drawn in full.
 //
 // Lighting (solid mode): global ambient + one directional light, no specular,
 // so a surface of colour c facing the light shows c * (ambient + diffuse * cos).
@@ -99,10 +102,22 @@ struct RendererOptions {
   int cylinder_slices = 32;
   /// [m] box faces are grids of cells at most this long (wireframe, points)
   double box_cell = 0.25;
+  /// [m] the same in the lit and class passes: coarser, since every triangle
+  /// costs llvmpipe time (the 0.25 m carpet grid was half of a field frame);
+  /// not unbounded, since much larger triangles moved edge pixels of class
+  /// images with the framebuffer size (seen with 4 m cells).
+  double solid_box_cell = 1.0;
   /// Robot and overview camera images (not class images) are rendered at this
   /// many times the resolution and box-filtered down (anti-aliasing of thin,
   /// distant lines); 1 renders at the camera's resolution.
   int supersampling = 1;
+  /// [px] A link whose bounding sphere spans fewer image pixels than this is
+  /// drawn coarse in robot camera and class images: each mesh as a box of the
+  /// same projected areas (12 triangles instead of ~100). llvmpipe pays about
+  /// 80 ns a triangle however small, while at 8 px (an ERS-7 past ~2.5 m is
+  /// nearly all coarse) the box moves a robot's outline by a pixel or two.
+  /// 0 draws everything in full.
+  double coarse_link_px = 8;
 };
 
 struct BodyId {
@@ -146,6 +161,7 @@ class Renderer {
     int open_geometries = 0;  ///< of which open meshes (drawn two-sided, not culled)
     int links_drawn = 0;      ///< by the last Render* call, after frustum culling
     int links_culled = 0;     ///< skipped by it: their bounding sphere is outside the view
+    int links_coarse = 0;     ///< of links_drawn, drawn coarse (RendererOptions::coarse_link_px)
   };
   Stats GetStats() const;
 

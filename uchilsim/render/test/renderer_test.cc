@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <numeric>
 
 #include "common/robot_model.h"
 #include "uchilsim/model/field.h"
@@ -581,6 +582,103 @@ TEST_F(RendererTest, Ers7SeesOutOfItsOwnHeadAndSeesTheOtherTeamsJacket) {
   renderer_.RenderCamera(X_FC, camera, &rgb);
   const std::uint8_t* jacket = rgb.At(torso.x(), torso.y());
   EXPECT_GT(jacket[2], 2 * jacket[0]);
+}
+
+}  // namespace
+}  // namespace uchile::sim
+
+namespace uchile::sim {
+namespace {
+
+// An ERS-7 alone (no field: class 0 and the background around it) seen from
+// a robot camera's height at `distance` ahead, turned by `yaw`, rendered by
+// `renderer` in classes and RGB.
+struct RobotView {
+  ClassImage classes;
+  RgbImage rgb;
+  Renderer::Stats stats;
+};
+RobotView ViewRobot(const RendererOptions& options, double distance, double yaw) {
+  static const Description robot =
+      LoadUrdf(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/ers7/ers7.urdf");
+  Renderer renderer(options);
+  const BodyId red1 = renderer.AddBody(robot, "red1", Eigen::Vector4d(1, 0.12, 0.12, 1));
+  Eigen::Isometry3d X_FB = Translation(distance, 0, 0.2);
+  X_FB.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  renderer.SetLinkPoses(red1, Ers7LinkPoses(robot, X_FB));
+  const Eigen::Isometry3d X_FC = CameraAt({0, 0, 0.25}, {distance, 0, 0.15});
+  RobotView view;
+  renderer.RenderClasses(X_FC, Ers7Camera(), &view.classes);
+  view.stats = renderer.GetStats();
+  renderer.RenderCamera(X_FC, Ers7Camera(), &view.rgb);
+  return view;
+}
+
+long RobotPixels(const ClassImage& classes) {
+  return static_cast<long>(classes.pixels.size()) -
+         std::count(classes.pixels.begin(), classes.pixels.end(), std::uint8_t{0});
+}
+
+// The mean colour of the pixels of `classes` that are not background.
+Eigen::Vector3d MeanRobotColour(const ClassImage& classes, const RgbImage& rgb) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double count = 0;
+  for (int y = 0; y < rgb.height; ++y) {
+    for (int x = 0; x < rgb.width; ++x) {
+      if (classes.At(x, y) == ColorClass::kBackground) continue;
+      const std::uint8_t* p = rgb.At(x, y);
+      sum += Eigen::Vector3d(p[0], p[1], p[2]);
+      count += 1;
+    }
+  }
+  return sum / std::max(count, 1.0);
+}
+
+// Far away (2.5 m and beyond, most links a few pixels), the coarse robot
+// covers about as many pixels, in the same classes, with about the same colour.
+TEST(CoarseLinks, FarRobotKeepsItsPixelCountClassesAndColour) {
+  RendererOptions full;
+  full.coarse_link_px = 0;
+  long total_coarse = 0, total_full = 0;
+  for (double distance : {2.5, 3.0, 4.0, 5.0}) {
+    for (double yaw : {0.0, 0.8, std::numbers::pi / 2}) {
+      SCOPED_TRACE("distance " + std::to_string(distance) + " m, yaw " + std::to_string(yaw));
+      const RobotView coarse = ViewRobot(RendererOptions{}, distance, yaw);
+      const RobotView reference = ViewRobot(full, distance, yaw);
+      EXPECT_GT(coarse.stats.links_coarse, coarse.stats.links_drawn / 2);
+      EXPECT_EQ(reference.stats.links_coarse, 0);
+      const long n_coarse = RobotPixels(coarse.classes), n_full = RobotPixels(reference.classes);
+      ASSERT_GT(n_full, 10);
+      EXPECT_LE(std::abs(n_coarse - n_full), std::max(2L, n_full / 10));
+      total_coarse += n_coarse;
+      total_full += n_full;
+      const long red_coarse = std::count(coarse.classes.pixels.begin(), coarse.classes.pixels.end(),
+                                         static_cast<std::uint8_t>(ColorClass::kRed));
+      const long red_full =
+          std::count(reference.classes.pixels.begin(), reference.classes.pixels.end(),
+                     static_cast<std::uint8_t>(ColorClass::kRed));
+      EXPECT_LE(std::abs(red_coarse - red_full), std::max(2L, red_full / 10));
+      const Eigen::Vector3d colour_coarse = MeanRobotColour(coarse.classes, coarse.rgb);
+      const Eigen::Vector3d colour_full = MeanRobotColour(reference.classes, reference.rgb);
+      EXPECT_LT((colour_coarse - colour_full).cwiseAbs().maxCoeff(), 12.0);
+    }
+  }
+  EXPECT_LE(std::abs(total_coarse - total_full), total_full * 3 / 100);
+}
+
+// Near (0.5 m: its smallest link some 15 pixels wide), the robot is drawn in
+// full detail: the same bytes as with coarse links off.
+TEST(CoarseLinks, NearRobotIsDrawnInFullDetail) {
+  RendererOptions full;
+  full.coarse_link_px = 0;
+  for (double yaw : {0.0, 0.8, std::numbers::pi / 2}) {
+    const RobotView view = ViewRobot(RendererOptions{}, 0.5, yaw);
+    const RobotView reference = ViewRobot(full, 0.5, yaw);
+    EXPECT_EQ(view.stats.links_coarse, 0);
+    EXPECT_GT(view.stats.links_drawn, 15);
+    EXPECT_EQ(view.rgb.pixels, reference.rgb.pixels);
+    EXPECT_EQ(view.classes.pixels, reference.classes.pixels);
+  }
 }
 
 }  // namespace
