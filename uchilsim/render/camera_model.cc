@@ -30,6 +30,28 @@ void CheckRange(const ParamReader& reader, const std::string& key, T value, T lo
   }
 }
 
+// out[i] = sum over k of weight[k] * src[k][i], summed in the order of k from
+// zero, as a pass per tap would: one pass for all taps (radius 1 and 2
+// unrolled) instead of one per tap.
+template <std::size_t kTaps>
+void ConvolveUnrolled(const float* const* src, const float* weight, float* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    float sum = 0.0f;
+    for (std::size_t k = 0; k < kTaps; ++k) sum += weight[k] * src[k][i];
+    out[i] = sum;
+  }
+}
+
+void Convolve(const float* const* src, const std::vector<float>& weight, float* out,
+              std::size_t n) {
+  if (weight.size() == 3) return ConvolveUnrolled<3>(src, weight.data(), out, n);
+  if (weight.size() == 5) return ConvolveUnrolled<5>(src, weight.data(), out, n);
+  std::fill(out, out + n, 0.0f);
+  for (std::size_t k = 0; k < weight.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i) out[i] += weight[k] * src[k][i];
+  }
+}
+
 }  // namespace
 
 CameraModelParams CameraModelParams::Identity() {
@@ -99,47 +121,25 @@ CameraModel::CameraModel(const CameraModelParams& params) : params_(params) {
   float sum = 0;
   for (float w : kernel_) sum += w;
   for (float& w : kernel_) w /= sum;
-  const auto n = static_cast<double>(normal_quantiles_.size());
-  for (std::size_t i = 0; i < normal_quantiles_.size(); ++i) {
-    normal_quantiles_[i] = static_cast<float>(NormalQuantile((static_cast<double>(i) + 0.5) / n));
+  const auto n = static_cast<double>(noise_levels_.size());
+  const float sigma = static_cast<float>(params_.noise.sigma * 255.0);
+  for (std::size_t i = 0; i < noise_levels_.size(); ++i) {
+    noise_levels_[i] =
+        sigma * static_cast<float>(NormalQuantile((static_cast<double>(i) + 0.5) / n));
   }
 }
 
-void CameraModel::Blur(int width, int height) {
-  // Separable: rows into scratch_, then columns back into work_. Interleaved
-  // RGB rows are flat arrays in which the tap k of element i sits at i + 3k.
-  const int r = params_.blur.radius_px;
-  const auto w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
-  const std::size_t row = 3 * w, pad = 3 * static_cast<std::size_t>(r);
-  padded_row_.resize(row + 2 * pad);
-  const std::size_t taps = kernel_.size();
-  for (std::size_t y = 0; y < h; ++y) {
-    const float* in = &work_[y * row];
-    float* padded = padded_row_.data();
-    for (std::size_t i = 0; i < pad; ++i) {  // edges clamped: repeat the first and last pixel
-      padded[i] = in[i % 3];
-      padded[pad + row + i] = in[row - 3 + i % 3];
-    }
-    std::copy(in, in + row, padded + pad);
-    float* out = &scratch_[y * row];
-    std::fill(out, out + row, 0.0f);
-    for (std::size_t k = 0; k < taps; ++k) {
-      const float weight = kernel_[k];
-      const float* src = padded + 3 * k;
-      for (std::size_t i = 0; i < row; ++i) out[i] += weight * src[i];
-    }
+void CameraModel::BlurRow(const std::uint8_t* in, std::size_t row, float* out) {
+  // Interleaved RGB rows are flat arrays in which the tap k of element i sits at i + 3k.
+  const std::size_t pad = 3 * static_cast<std::size_t>(params_.blur.radius_px);
+  float* padded = padded_row_.data();
+  for (std::size_t i = 0; i < pad; ++i) {  // edges clamped: repeat the first and last pixel
+    padded[i] = in[i % 3];
+    padded[pad + row + i] = in[row - 3 + i % 3];
   }
-  for (std::size_t y = 0; y < h; ++y) {
-    float* out = &work_[y * row];
-    std::fill(out, out + row, 0.0f);
-    for (std::size_t k = 0; k < taps; ++k) {
-      const auto ys = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
-          static_cast<std::ptrdiff_t>(y + k) - r, 0, static_cast<std::ptrdiff_t>(h) - 1));
-      const float weight = kernel_[k];
-      const float* src = &scratch_[ys * row];
-      for (std::size_t i = 0; i < row; ++i) out[i] += weight * src[i];
-    }
-  }
+  std::copy(in, in + row, padded + pad);
+  for (std::size_t k = 0; k < kernel_.size(); ++k) taps_[k] = padded + 3 * k;
+  Convolve(taps_.data(), kernel_, out, row);
 }
 
 void CameraModel::UpdateGains(int width, int height) {
@@ -163,6 +163,23 @@ void CameraModel::UpdateGains(int width, int height) {
 }
 
 namespace {
+
+// SplitMix64 (Steele, Lea and Flood 2014): a fast 64-bit generator whose
+// outputs pass BigCrush; the per-frame noise needs 20000 words, which
+// std::mt19937_64 took a third of the camera model's time to make.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t operator()() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+
+ private:
+  std::uint64_t state_;
+};
 
 // The last pass, one loop per combination so that each vectorises:
 // out = round(clamp(in * gain + noise, 0, 255)).
@@ -203,33 +220,55 @@ void CameraModel::Apply(RgbImage* image, std::mt19937_64& rng) {
   const bool gains = params_.vignetting.enabled || params_.color_cast.enabled;
   const bool noise = params_.noise.enabled;
   if (!(blur || gains || noise) || image->pixels.empty()) return;
-  const std::size_t n = image->pixels.size();
-  if (blur) {
-    work_.resize(n);
-    scratch_.resize(n);
-    std::copy(image->pixels.begin(), image->pixels.end(), work_.begin());
-    Blur(image->width, image->height);
-  }
+  const auto w = static_cast<std::size_t>(image->width),
+             h = static_cast<std::size_t>(image->height);
+  const std::size_t row = 3 * w;
+  const int r = params_.blur.radius_px;
+  const std::size_t taps = kernel_.size();
   if (gains) UpdateGains(image->width, image->height);
-  if (noise) {
-    // One 64-bit draw gives five 12-bit table indices.
-    noise_.resize(n);
-    const float sigma = static_cast<float>(params_.noise.sigma * 255.0);
-    std::size_t i = 0;
-    for (; i + 5 <= n; i += 5) {
-      std::uint64_t bits = rng();
-      for (std::size_t k = 0; k < 5; ++k, bits >>= 12)
-        noise_[i + k] = sigma * normal_quantiles_[bits & 0xFFF];
-    }
-    for (std::uint64_t bits = rng(); i < n; ++i, bits >>= 12)
-      noise_[i] = sigma * normal_quantiles_[bits & 0xFFF];
-  }
-  const float* gain = gains ? gain_.data() : nullptr;
-  const float* noise_values = noise ? noise_.data() : nullptr;
+  // One draw per frame seeds the fast generator: the frame stays a function
+  // of `rng`'s state, and `rng` advances one step per frame.
+  SplitMix64 bits_source(noise ? rng() : 0);
+  noise_row_.resize(noise ? row : 0);
+  // Blur, rows then columns, in one sweep: the rows blurred along x live in a
+  // ring of 2r+1; output row y is written once row y+r has been read, so in place.
   if (blur) {
-    FinalPass(work_.data(), gain, noise_values, image->pixels.data(), n);
-  } else {
-    FinalPass(image->pixels.data(), gain, noise_values, image->pixels.data(), n);
+    padded_row_.resize(row + 6 * static_cast<std::size_t>(r));
+    blurred_rows_.resize(taps * row);
+    blurred_.resize(row);
+    taps_.resize(taps);
+  }
+  std::uint8_t* pixels = image->pixels.data();
+  std::size_t rows_blurred = 0;
+  for (std::size_t y = 0; y < h; ++y) {
+    std::uint8_t* out = pixels + y * row;
+    if (noise) {
+      // One 64-bit word gives five 12-bit table indices.
+      std::size_t i = 0;
+      for (; i + 5 <= row; i += 5) {
+        std::uint64_t bits = bits_source();
+        for (std::size_t k = 0; k < 5; ++k, bits >>= 12)
+          noise_row_[i + k] = noise_levels_[bits & 0xFFF];
+      }
+      for (std::uint64_t bits = bits_source(); i < row; ++i, bits >>= 12)
+        noise_row_[i] = noise_levels_[bits & 0xFFF];
+    }
+    const float* gain = gains ? gain_.data() + y * row : nullptr;
+    const float* noise_values = noise ? noise_row_.data() : nullptr;
+    if (!blur) {
+      FinalPass(out, gain, noise_values, out, row);
+      continue;
+    }
+    for (; rows_blurred < std::min(h, y + static_cast<std::size_t>(r) + 1); ++rows_blurred) {
+      BlurRow(pixels + rows_blurred * row, row, &blurred_rows_[(rows_blurred % taps) * row]);
+    }
+    for (std::size_t k = 0; k < taps; ++k) {
+      const auto ys = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
+          static_cast<std::ptrdiff_t>(y + k) - r, 0, static_cast<std::ptrdiff_t>(h) - 1));
+      taps_[k] = &blurred_rows_[(ys % taps) * row];
+    }
+    Convolve(taps_.data(), kernel_, blurred_.data(), row);
+    FinalPass(blurred_.data(), gain, noise_values, out, row);
   }
 }
 

@@ -14,7 +14,8 @@
 //   3. colour cast  per-channel gains (R, G, B), e.g. a white-balance error;
 //   4. noise        additive zero-mean Gaussian, per channel and pixel, sigma in full-scale units
 //                   (1.0 = 255 levels), drawn by inverse-CDF lookup in a 4096-entry table
-//                   (tails at +-3.66 sigma);
+//                   (tails at +-3.66 sigma) with 12-bit indices from a SplitMix64 stream
+//                   seeded by one draw of the caller's generator per frame;
 // then rounding to the nearest level and clamping to 0..255.
 // Parameters: config/defaults/camera_model.yaml (module name "camera_model").
 // Allocation: only when the image size changes (scratch buffers are kept).
@@ -67,16 +68,20 @@ class CameraModel {
   const CameraModelParams& params() const { return params_; }
 
  private:
-  void Blur(int width, int height);
+  // Blurs one interleaved RGB row of `row` samples along x into `out`.
+  void BlurRow(const std::uint8_t* in, std::size_t row, float* out);
   void UpdateGains(int width, int height);
 
   CameraModelParams params_;
-  std::vector<float> kernel_;                   // 2r+1 blur taps, normalised
-  std::array<float, 4096> normal_quantiles_{};  // standard normal at (i + 0.5) / 4096
-  std::vector<float> work_, scratch_;           // interleaved float RGB
-  std::vector<float> padded_row_;               // one row with r pixels each side
-  std::vector<float> noise_;                    // per sample, this frame
-  std::vector<float> gain_;  // vignetting x colour cast per sample, for gain_size_
+  std::vector<float> kernel_;  // 2r+1 blur taps, normalised
+  std::array<float, 4096>
+      noise_levels_{};               // sigma x standard normal at (i + 0.5) / 4096, in levels
+  std::vector<float> padded_row_;    // one row with r pixels each side
+  std::vector<float> blurred_rows_;  // ring of 2r+1 rows blurred along x
+  std::vector<float> blurred_;       // one row blurred along x and y
+  std::vector<float> noise_row_;     // per sample of one row
+  std::vector<const float*> taps_;   // the rows (or row offsets) under each blur tap
+  std::vector<float> gain_;          // vignetting x colour cast per sample, for gain_size_
   std::array<int, 2> gain_size_{0, 0};
 };
 

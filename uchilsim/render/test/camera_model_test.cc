@@ -88,6 +88,36 @@ TEST(CameraModel, NoiseHasZeroMeanAndTheConfiguredSigma) {
   EXPECT_NEAR(std::sqrt(sum2 / n), std::sqrt(5.1 * 5.1 + 1.0 / 12), 0.1);
 }
 
+// The noise words come from a fast generator seeded once per frame: samples
+// must still be independent of their neighbours (in a row, across channels)
+// and of the same sample in the next frame.
+TEST(CameraModel, NoiseIsUncorrelatedBetweenNeighboursAndFrames) {
+  CameraModelParams p = CameraModelParams::Identity();
+  p.noise.enabled = true;
+  p.noise.sigma = 0.02;
+  CameraModel model(p);
+  std::mt19937_64 rng(11);
+  RgbImage first = Flat(208, 160, 128), second = Flat(208, 160, 128);
+  model.Apply(&first, rng);
+  model.Apply(&second, rng);
+  auto correlation = [](const std::vector<std::uint8_t>& a, std::size_t a_offset,
+                        const std::vector<std::uint8_t>& b, std::size_t b_offset) {
+    double sab = 0, saa = 0, sbb = 0;
+    for (std::size_t i = 0; i + std::max(a_offset, b_offset) < a.size(); ++i) {
+      const double x = a[i + a_offset] - 128.0, y = b[i + b_offset] - 128.0;
+      sab += x * y;
+      saa += x * x;
+      sbb += y * y;
+    }
+    return sab / std::sqrt(saa * sbb);
+  };
+  // 99840 samples: the standard error of a zero correlation is 0.003.
+  EXPECT_NEAR(correlation(first.pixels, 0, first.pixels, 1), 0, 0.015);   // next channel
+  EXPECT_NEAR(correlation(first.pixels, 0, first.pixels, 3), 0, 0.015);   // next pixel
+  EXPECT_NEAR(correlation(first.pixels, 0, first.pixels, 5), 0, 0.015);   // 5 samples share a word
+  EXPECT_NEAR(correlation(first.pixels, 0, second.pixels, 0), 0, 0.015);  // next frame
+}
+
 TEST(CameraModel, VignettingDarkensTheCornersAndNotTheCentre) {
   CameraModelParams p = CameraModelParams::Identity();
   p.vignetting.enabled = true;
