@@ -383,7 +383,6 @@ struct Renderer::Impl {
     glEnable(GL_SCISSOR_TEST);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glEnable(GL_COLOR_MATERIAL);
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     const GLfloat a = static_cast<GLfloat>(options.ambient),
@@ -756,14 +755,26 @@ struct Renderer::Impl {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
 
-  // Reads the bottom-left w x h of the framebuffer into `out` (top row first).
-  static void ReadBack(int w, int h, GLenum format, std::size_t channels, std::uint8_t* out) {
-    glReadPixels(0, 0, w, h, format, GL_UNSIGNED_BYTE, out);
-    const std::size_t row = static_cast<std::size_t>(w) * channels;
-    for (int y = 0; y < h / 2; ++y) {
-      std::swap_ranges(out + static_cast<std::size_t>(y) * row,
-                       out + static_cast<std::size_t>(y + 1) * row,
-                       out + static_cast<std::size_t>(h - 1 - y) * row);
+  // Copies the bottom-left w x h of the framebuffer into `out` (top row
+  // first), the first `channels` of each RGBA pixel. OSMesa draws into
+  // `buffer`, ours, so it is read directly once drawing has finished:
+  // glReadPixels converted and flipped in two passes at twice the cost.
+  void ReadBack(int w, int h, std::size_t channels, std::uint8_t* out) {
+    glFinish();
+    const auto width = static_cast<std::size_t>(w);
+    const std::size_t stride = static_cast<std::size_t>(buffer_width) * 4;
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* in = buffer.data() + static_cast<std::size_t>(h - 1 - y) * stride;
+      std::uint8_t* row = out + static_cast<std::size_t>(y) * width * channels;
+      if (channels == 1) {
+        for (std::size_t x = 0; x < width; ++x) row[x] = in[4 * x];
+      } else {
+        for (std::size_t x = 0; x < width; ++x) {
+          row[3 * x] = in[4 * x];
+          row[3 * x + 1] = in[4 * x + 1];
+          row[3 * x + 2] = in[4 * x + 2];
+        }
+      }
     }
   }
 };
@@ -813,14 +824,14 @@ void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& cam
   impl_->Draw(X_FC, rendered, pass, s);
   image->Resize(camera.width_px, camera.height_px);
   if (s == 1) {
-    Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());
+    impl_->ReadBack(camera.width_px, camera.height_px, 3, image->pixels.data());
     return;
   }
   // Box filter of s x s samples per pixel, rounded to nearest.
   std::vector<std::uint8_t>& samples = impl_->samples;
   samples.resize(static_cast<std::size_t>(rendered.width_px) *
                  static_cast<std::size_t>(rendered.height_px) * 3);
-  Impl::ReadBack(rendered.width_px, rendered.height_px, GL_RGB, 3, samples.data());
+  impl_->ReadBack(rendered.width_px, rendered.height_px, 3, samples.data());
   const auto big_row = static_cast<std::size_t>(rendered.width_px) * 3;
   const auto us = static_cast<std::size_t>(s);
   const unsigned count = static_cast<unsigned>(s * s);
@@ -848,14 +859,14 @@ void Renderer::RenderClasses(const Eigen::Isometry3d& X_FC, const CameraSpec& ca
   impl_->Begin(camera, Eigen::Vector3d::Zero());
   impl_->Draw(X_FC, camera, Impl::Pass::kClasses);
   image->Resize(camera.width_px, camera.height_px);
-  Impl::ReadBack(camera.width_px, camera.height_px, GL_RED, 1, image->pixels.data());
+  impl_->ReadBack(camera.width_px, camera.height_px, 1, image->pixels.data());
 }
 
 void Renderer::RenderClearOnly(const CameraSpec& camera, RgbImage* image) {
   Impl::CheckCamera(camera);
   impl_->Begin(camera, impl_->options.background_rgb);
   image->Resize(camera.width_px, camera.height_px);
-  Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());
+  impl_->ReadBack(camera.width_px, camera.height_px, 3, image->pixels.data());
 }
 
 Renderer::Stats Renderer::GetStats() const {
