@@ -295,9 +295,9 @@ struct Renderer::Impl {
     GLuint vertices = 0, indices = 0;
     GLsizei closed_indices = 0, open_indices = 0;
   };
-  // Three versions: `solid` (boxes as 12 triangles: the lit and class passes),
-  // `gridded` (boxes gridded: wireframe and points) and `coarse` (meshes as
-  // equivalent boxes; only if the link has a mesh).
+  // Three versions: `solid` (boxes in solid_box_cell cells: the lit and class
+  // passes), `gridded` (boxes in box_cell cells: wireframe and points) and
+  // `coarse` (meshes as equivalent boxes; only if the link has a mesh).
   struct LinkDraw {
     LinkBuffers solid, gridded, coarse;
     bool has_coarse = false;
@@ -435,9 +435,9 @@ struct Renderer::Impl {
     return out;
   }
 
-  // Boxes come in two tessellations: `gridded` for the wireframe and point
-  // modes, else 2 triangles per face (a gridded carpet costs about half the
-  // field's render time on llvmpipe and looks the same when filled and flat lit).
+  // Boxes come in two tessellations: `gridded` (box_cell) for the wireframe
+  // and point modes, else solid_box_cell: filled and flat lit they look the
+  // same, and the 0.25 m carpet grid cost about half of a field frame.
   const GeometryData& GeometryFor(const Geometry& g, bool gridded) {
     const bool grid_box = gridded && g.type == Geometry::Type::kBox;
     const std::string key = GeometryKey(g) + (grid_box ? " gridded" : "");
