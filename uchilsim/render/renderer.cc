@@ -19,6 +19,8 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace uchile::sim {
 namespace {
@@ -288,7 +290,7 @@ struct Renderer::Impl {
   // One link of one body: all its visuals merged into one vertex and one
   // index buffer (X_LG and colours baked in), closed surfaces (primitives and
   // closed meshes: back faces culled in solid passes) before open meshes (not
-  // culled, lit from both sides): one draw call per link and kind. Also a
+  // culled, lit from both sides): one draw call per link (or group) and kind. Also a
   // display list of its visuals' bounding boxes and a sphere bounding it all
   // in L for frustum culling.
   struct LinkBuffers {
@@ -298,8 +300,16 @@ struct Renderer::Impl {
   // Three versions: `solid` (boxes in solid_box_cell cells: the lit and class
   // passes), `gridded` (boxes in box_cell cells: wireframe and points) and
   // `coarse` (meshes as equivalent boxes; only if the link has a mesh).
-  struct LinkDraw {
+  // Visuals of a link that lie apart (the field's beacons and goals) are
+  // drawn in groups, each with its own bounding sphere, so that frustum
+  // culling skips those out of view.
+  struct DrawGroup {
     LinkBuffers solid, gridded, coarse;
+    Eigen::Vector3d p_LCentre = Eigen::Vector3d::Zero();
+    double radius = 0;
+  };
+  struct LinkDraw {
+    std::vector<DrawGroup> groups;
     bool has_coarse = false;
     GLuint boxes = 0;
     Eigen::Vector3d p_LCentre = Eigen::Vector3d::Zero();
@@ -530,6 +540,25 @@ struct Renderer::Impl {
     return uploaded;
   }
 
+  // The centre and radius of a sphere around `points`.
+  static std::pair<Eigen::Vector3d, double> BoundingSphere(
+      const std::vector<Eigen::Vector3d>& points) {
+    Eigen::Vector3d lo = points[0], hi = points[0];
+    for (const Eigen::Vector3d& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Eigen::Vector3d centre = (lo + hi) / 2;
+    double radius = 0;
+    for (const Eigen::Vector3d& p : points) radius = std::max(radius, (p - centre).norm());
+    return {centre, radius};
+  }
+
+  // [m] Visuals within a sphere of this radius share a draw group; larger
+  // ones (the carpet, long lines) share one. Each group costs a draw call
+  // (~1.3 us on llvmpipe), a beacon out of view saves ~400 triangles.
+  static constexpr double kGroupRadius = 0.3;
+
   LinkDraw MakeLink(const std::vector<Visual>& visuals) {
     LinkDraw link;
     if (visuals.empty()) return link;
@@ -540,9 +569,6 @@ struct Renderer::Impl {
       has_box |= v.geometry.type == Geometry::Type::kBox;
       link.has_coarse |= v.geometry.type == Geometry::Type::kMesh;
     }
-    link.solid = Upload(visuals, Version::kSolid);
-    link.gridded = has_box ? Upload(visuals, Version::kGridded) : link.solid;
-    if (link.has_coarse) link.coarse = Upload(visuals, Version::kCoarse);
     std::vector<Eigen::Vector3d> corners_L;
     link.boxes = NewList();
     glNewList(link.boxes, GL_COMPILE);
@@ -562,15 +588,39 @@ struct Renderer::Impl {
       glPopMatrix();
     }
     glEndList();
-    Eigen::Vector3d lo = corners_L[0], hi = corners_L[0];
-    for (const Eigen::Vector3d& p : corners_L) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+    std::tie(link.p_LCentre, link.radius) = BoundingSphere(corners_L);
+
+    // Groups, greedily in Description order: group 0 for the large visuals.
+    std::vector<std::vector<Visual>> members(1);
+    std::vector<std::vector<Eigen::Vector3d>> member_corners(1);
+    for (std::size_t i = 0; i < visuals.size(); ++i) {
+      const std::vector<Eigen::Vector3d> corners(
+          corners_L.begin() + static_cast<std::ptrdiff_t>(8 * i),
+          corners_L.begin() + static_cast<std::ptrdiff_t>(8 * i + 8));
+      std::size_t group = 0;
+      if (BoundingSphere(corners).second <= kGroupRadius) {
+        for (group = 1; group < members.size(); ++group) {
+          std::vector<Eigen::Vector3d> merged = member_corners[group];
+          merged.insert(merged.end(), corners.begin(), corners.end());
+          if (BoundingSphere(merged).second <= kGroupRadius) break;
+        }
+        if (group == members.size()) {
+          members.emplace_back();
+          member_corners.emplace_back();
+        }
+      }
+      members[group].push_back(visuals[i]);
+      member_corners[group].insert(member_corners[group].end(), corners.begin(), corners.end());
     }
-    link.p_LCentre = (lo + hi) / 2;
-    link.radius = 0;
-    for (const Eigen::Vector3d& p : corners_L)
-      link.radius = std::max(link.radius, (p - link.p_LCentre).norm());
+    for (std::size_t group = 0; group < members.size(); ++group) {
+      if (members[group].empty()) continue;
+      DrawGroup drawn;
+      drawn.solid = Upload(members[group], Version::kSolid);
+      drawn.gridded = has_box ? Upload(members[group], Version::kGridded) : drawn.solid;
+      if (link.has_coarse) drawn.coarse = Upload(members[group], Version::kCoarse);
+      std::tie(drawn.p_LCentre, drawn.radius) = BoundingSphere(member_corners[group]);
+      link.groups.push_back(drawn);
+    }
     return link;
   }
 
@@ -711,16 +761,20 @@ struct Renderer::Impl {
         ++links_drawn;
         const bool draw_coarse = may_coarsen && link.has_coarse && coarse(p_CCentre, link.radius);
         links_coarse += draw_coarse ? 1 : 0;
-        const LinkBuffers& drawn = draw_coarse ? link.coarse
-                                   : pass == Pass::kWireframe || pass == Pass::kPoints
-                                       ? link.gridded
-                                       : link.solid;
         const Eigen::Matrix4d X_FL = body.X_FL[l].matrix();
         glPushMatrix();
         glMultMatrixd(X_FL.data());
-        if (pass == Pass::kBoxes) {
-          glCallList(link.boxes);
-        } else {
+        if (pass == Pass::kBoxes) glCallList(link.boxes);
+        for (const DrawGroup& group : link.groups) {
+          if (pass == Pass::kBoxes) break;
+          if (link.groups.size() > 1 &&
+              outside(X_CF * (body.X_FL[l] * group.p_LCentre), group.radius)) {
+            continue;
+          }
+          const LinkBuffers& drawn = draw_coarse ? group.coarse
+                                     : pass == Pass::kWireframe || pass == Pass::kPoints
+                                         ? group.gridded
+                                         : group.solid;
           glBindBuffer(GL_ARRAY_BUFFER, drawn.vertices);
           glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, drawn.indices);
           glVertexPointer(3, GL_FLOAT, kStride, offset(offsetof(Vertex, position)));

@@ -20,14 +20,14 @@
 // mesh_scale. Each geometry is tessellated or read once and shared by every body. Colour comes from
 // Visual::rgba (a mesh's own material colours are ignored). AddBody merges each link's visuals into
 // one vertex and one index buffer (OpenGL 1.5 buffer objects, X_LG and colours baked in), so a
-// frame costs one draw call per visible link. Closed surfaces (primitives, and meshes found
-// watertight and wound outward at load) have their back faces culled; open
-// meshes are drawn two-sided. Links whose bounding sphere lies outside the
-// camera's view are skipped (frustum culling). Links that span fewer than
-// RendererOptions::coarse_link_px pixels are drawn with each mesh replaced by
-// a box of the same projected areas (level of detail), in camera and class
-// images alike: far robots keep their pixel count and class to a pixel or two
-// (test CoarseLinks.*); primitives (the ball) are always drawn in full.
+// frame costs one draw call per visible link; a link whose visuals lie apart (the field's goals
+// and beacons) gets one per group of visuals within 0.3 m, each culled on its own. Closed surfaces
+// (primitives, and meshes found watertight and wound outward at load) have their back faces culled;
+// open meshes are drawn two-sided. Links whose bounding sphere lies outside the camera's view are
+// skipped (frustum culling). Links that span fewer than RendererOptions::coarse_link_px pixels are
+// drawn with each mesh replaced by a box of the same projected areas (level of detail), in camera
+// and class images alike: far robots keep their pixel count and class to a pixel or two (test
+// CoarseLinks.*); primitives (the ball) are always drawn in full.
 //
 // Lighting (solid mode): global ambient + one directional light, no specular,
 // so a surface of colour c facing the light shows c * (ambient + diffuse * cos).
