@@ -14,10 +14,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace uchile::sim {
 namespace {
@@ -226,6 +229,31 @@ std::string GeometryKey(const Geometry& g) {
   return key.str();
 }
 
+// A box in G with the mesh's projected areas along the three axes of G,
+// centred on its bounding box: at a few pixels it covers about as many pixels
+// as the mesh from any side, where the bounding box would cover more (a
+// tapered leg fills about half of its). Flat meshes get their bounding box.
+TriangleSoup EquivalentBox(const TriangleSoup& soup) {
+  Eigen::Vector3d projected = Eigen::Vector3d::Zero();  // area seen along x, y, z
+  for (std::size_t t = 0; t < soup.size(); ++t) {
+    const Eigen::Map<const Eigen::Vector3f> p0(&soup.positions[9 * t]),
+        p1(&soup.positions[9 * t + 3]), p2(&soup.positions[9 * t + 6]);
+    projected += 0.5 * (p1 - p0).cross(p2 - p0).cast<double>().cwiseAbs();
+  }
+  if (soup.closed) projected /= 2;  // a closed surface covers each point twice
+  Eigen::Vector3d size = soup.max - soup.min;
+  if (projected.minCoeff() > 1e-12) {
+    const double x = projected.x(), y = projected.y(), z = projected.z();
+    size = Eigen::Vector3d(std::sqrt(y * z / x), std::sqrt(x * z / y), std::sqrt(x * y / z));
+  }
+  TriangleSoup box = TessellateBox(size, std::numeric_limits<double>::infinity());
+  const Eigen::Vector3f centre = ((soup.min + soup.max) / 2).cast<float>();
+  for (std::size_t i = 0; i < box.positions.size(); ++i) box.positions[i] += centre[i % 3];
+  box.min += centre.cast<double>();
+  box.max += centre.cast<double>();
+  return box;
+}
+
 }  // namespace
 
 RenderMode RenderModeFromName(const std::string& name) {
@@ -240,9 +268,14 @@ RenderMode RenderModeFromName(const std::string& name) {
 struct Renderer::Impl {
   // One geometry, tessellated or loaded once and shared by every visual that
   // uses it: unique vertices (position, normal) and triangles as indices.
-  struct GeometryData {
+  struct IndexedTriangles {
     std::vector<Eigen::Vector3f> positions, normals;
     std::vector<std::uint32_t> indices;
+  };
+  struct GeometryData {
+    IndexedTriangles full;
+    // Meshes: their EquivalentBox, drawn when the link is small in the image.
+    std::optional<IndexedTriangles> coarse;
     Eigen::Vector3d min, max;  // bounding box in G
     bool closed = true;
     GLuint box_edges = 0;  // display list: the 12 edges of the bounding box
@@ -257,12 +290,27 @@ struct Renderer::Impl {
   // One link of one body: all its visuals merged into one vertex and one
   // index buffer (X_LG and colours baked in), closed surfaces (primitives and
   // closed meshes: back faces culled in solid passes) before open meshes (not
-  // culled, lit from both sides): one draw call per link and kind. Also a
+  // culled, lit from both sides): one draw call per link (or group) and kind. Also a
   // display list of its visuals' bounding boxes and a sphere bounding it all
   // in L for frustum culling.
-  struct LinkDraw {
+  struct LinkBuffers {
     GLuint vertices = 0, indices = 0;
     GLsizei closed_indices = 0, open_indices = 0;
+  };
+  // Three versions: `solid` (boxes in solid_box_cell cells: the lit and class
+  // passes), `gridded` (boxes in box_cell cells: wireframe and points) and
+  // `coarse` (meshes as equivalent boxes; only if the link has a mesh).
+  // Visuals of a link that lie apart (the field's beacons and goals) are
+  // drawn in groups, each with its own bounding sphere, so that frustum
+  // culling skips those out of view.
+  struct DrawGroup {
+    LinkBuffers solid, gridded, coarse;
+    Eigen::Vector3d p_LCentre = Eigen::Vector3d::Zero();
+    double radius = 0;
+  };
+  struct LinkDraw {
+    std::vector<DrawGroup> groups;
+    bool has_coarse = false;
     GLuint boxes = 0;
     Eigen::Vector3d p_LCentre = Eigen::Vector3d::Zero();
     double radius = -1;  // < 0: nothing to draw
@@ -285,7 +333,7 @@ struct Renderer::Impl {
   std::vector<GLuint> buffers;        // every buffer object made
   std::vector<std::uint8_t> samples;  // supersampled RGB before the box filter
   long triangles = 0;
-  int links_drawn = 0, links_culled = 0;  // in the last frame
+  int links_drawn = 0, links_culled = 0, links_coarse = 0;  // in the last frame
 
   explicit Impl(const RendererOptions& o) : options(o) {
     if (options.width_px <= 0 || options.height_px <= 0) {
@@ -295,7 +343,9 @@ struct Renderer::Impl {
       throw std::runtime_error("Renderer: supersampling must be 1 to 4, got " +
                                std::to_string(options.supersampling));
     }
-    if (!(options.box_cell > 0)) throw std::runtime_error("Renderer: box_cell must be positive");
+    if (!(options.box_cell > 0) || !(options.solid_box_cell > 0)) {
+      throw std::runtime_error("Renderer: box_cell and solid_box_cell must be positive");
+    }
     context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (context == nullptr) throw std::runtime_error("Renderer: OSMesaCreateContextExt failed");
     Bind(options.width_px, options.height_px);
@@ -343,7 +393,6 @@ struct Renderer::Impl {
     glEnable(GL_SCISSOR_TEST);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glEnable(GL_COLOR_MATERIAL);
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     const GLfloat a = static_cast<GLfloat>(options.ambient),
@@ -376,13 +425,37 @@ struct Renderer::Impl {
     return id;
   }
 
-  const GeometryData& GeometryFor(const Geometry& g) {
-    const std::string key = GeometryKey(g);
+  // Identical vertices (position and normal) are shared, so that each is
+  // transformed and lit once per draw.
+  static IndexedTriangles Indexed(const TriangleSoup& soup) {
+    IndexedTriangles out;
+    std::map<std::array<float, 6>, std::uint32_t> index_of;
+    for (std::size_t i = 0; i < soup.positions.size(); i += 3) {
+      const std::array<float, 6> vertex{soup.positions[i],     soup.positions[i + 1],
+                                        soup.positions[i + 2], soup.normals[i],
+                                        soup.normals[i + 1],   soup.normals[i + 2]};
+      const auto [it, added] =
+          index_of.emplace(vertex, static_cast<std::uint32_t>(out.positions.size()));
+      if (added) {
+        out.positions.emplace_back(vertex[0], vertex[1], vertex[2]);
+        out.normals.emplace_back(vertex[3], vertex[4], vertex[5]);
+      }
+      out.indices.push_back(it->second);
+    }
+    return out;
+  }
+
+  // Boxes come in two tessellations: `gridded` (box_cell) for the wireframe
+  // and point modes, else solid_box_cell: filled and flat lit they look the
+  // same, and the 0.25 m carpet grid cost about half of a field frame.
+  const GeometryData& GeometryFor(const Geometry& g, bool gridded) {
+    const bool grid_box = gridded && g.type == Geometry::Type::kBox;
+    const std::string key = GeometryKey(g) + (grid_box ? " gridded" : "");
     if (auto it = geometries.find(key); it != geometries.end()) return it->second;
     TriangleSoup soup;
     switch (g.type) {
       case Geometry::Type::kBox:
-        soup = TessellateBox(g.box_size, options.box_cell);
+        soup = TessellateBox(g.box_size, grid_box ? options.box_cell : options.solid_box_cell);
         break;
       case Geometry::Type::kSphere:
         soup = TessellateSphere(g.radius, options.sphere_slices, options.sphere_stacks);
@@ -399,21 +472,8 @@ struct Renderer::Impl {
     out.min = soup.min;
     out.max = soup.max;
     triangles += static_cast<long>(soup.size());
-    // Identical vertices (position and normal) are shared, so that each is
-    // transformed and lit once per draw.
-    std::map<std::array<float, 6>, std::uint32_t> index_of;
-    for (std::size_t i = 0; i < soup.positions.size(); i += 3) {
-      const std::array<float, 6> vertex{soup.positions[i],     soup.positions[i + 1],
-                                        soup.positions[i + 2], soup.normals[i],
-                                        soup.normals[i + 1],   soup.normals[i + 2]};
-      const auto [it, added] =
-          index_of.emplace(vertex, static_cast<std::uint32_t>(out.positions.size()));
-      if (added) {
-        out.positions.emplace_back(vertex[0], vertex[1], vertex[2]);
-        out.normals.emplace_back(vertex[3], vertex[4], vertex[5]);
-      }
-      out.indices.push_back(it->second);
-    }
+    out.full = Indexed(soup);
+    if (g.type == Geometry::Type::kMesh) out.coarse = Indexed(EquivalentBox(soup));
     out.box_edges = NewList();
     glNewList(out.box_edges, GL_COMPILE);
     glBegin(GL_LINES);
@@ -436,25 +496,23 @@ struct Renderer::Impl {
     return geometries.emplace(key, std::move(out)).first->second;
   }
 
-  // Merges `visuals` of one link (tint applied) into its buffers.
-  LinkDraw MakeLink(const std::vector<Visual>& visuals) {
-    LinkDraw link;
-    if (visuals.empty()) return link;
+  enum class Version { kSolid, kGridded, kCoarse };
+
+  // Merges `visuals` of one link (tint applied) into one vertex and one index
+  // buffer of the given version.
+  LinkBuffers Upload(const std::vector<Visual>& visuals, Version version) {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> closed_indices, open_indices;
-    std::vector<Eigen::Vector3d> corners_L;
-    for (const Visual& v : visuals)
-      GeometryFor(v.geometry);  // makes display lists: not inside another
-    link.boxes = NewList();
-    glNewList(link.boxes, GL_COMPILE);
     for (const Visual& v : visuals) {
-      const GeometryData& g = GeometryFor(v.geometry);
+      const GeometryData& g = GeometryFor(v.geometry, version == Version::kGridded);
+      const bool coarse = version == Version::kCoarse && g.coarse;
+      const IndexedTriangles& t = coarse ? *g.coarse : g.full;
       const auto base = static_cast<std::uint32_t>(vertices.size());
       const Eigen::Isometry3f X_LG = v.X_LG.cast<float>();
-      for (std::size_t i = 0; i < g.positions.size(); ++i) {
+      for (std::size_t i = 0; i < t.positions.size(); ++i) {
         Vertex vertex{};
-        const Eigen::Vector3f p_L = X_LG * g.positions[i];
-        const Eigen::Vector3f n_L = X_LG.linear() * g.normals[i];
+        const Eigen::Vector3f p_L = X_LG * t.positions[i];
+        const Eigen::Vector3f n_L = X_LG.linear() * t.normals[i];
         for (int k = 0; k < 3; ++k) {
           vertex.position[k] = p_L[k];
           vertex.normal[k] = n_L[k];
@@ -466,8 +524,56 @@ struct Renderer::Impl {
         vertex.class_rgba[3] = 255;
         vertices.push_back(vertex);
       }
-      std::vector<std::uint32_t>& indices = g.closed ? closed_indices : open_indices;
-      for (std::uint32_t index : g.indices) indices.push_back(base + index);
+      // An equivalent box is closed even where its mesh is not.
+      std::vector<std::uint32_t>& indices = g.closed || coarse ? closed_indices : open_indices;
+      for (std::uint32_t index : t.indices) indices.push_back(base + index);
+    }
+    LinkBuffers uploaded;
+    uploaded.closed_indices = static_cast<GLsizei>(closed_indices.size());
+    uploaded.open_indices = static_cast<GLsizei>(open_indices.size());
+    closed_indices.insert(closed_indices.end(), open_indices.begin(), open_indices.end());
+    uploaded.vertices =
+        NewBuffer(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data());
+    uploaded.indices =
+        NewBuffer(GL_ELEMENT_ARRAY_BUFFER, closed_indices.size() * sizeof(std::uint32_t),
+                  closed_indices.data());
+    return uploaded;
+  }
+
+  // The centre and radius of a sphere around `points`.
+  static std::pair<Eigen::Vector3d, double> BoundingSphere(
+      const std::vector<Eigen::Vector3d>& points) {
+    Eigen::Vector3d lo = points[0], hi = points[0];
+    for (const Eigen::Vector3d& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Eigen::Vector3d centre = (lo + hi) / 2;
+    double radius = 0;
+    for (const Eigen::Vector3d& p : points) radius = std::max(radius, (p - centre).norm());
+    return {centre, radius};
+  }
+
+  // [m] Visuals within a sphere of this radius share a draw group; larger
+  // ones (the carpet, long lines) share one. Each group costs a draw call
+  // (~1.3 us on llvmpipe), a beacon out of view saves ~400 triangles.
+  static constexpr double kGroupRadius = 0.3;
+
+  LinkDraw MakeLink(const std::vector<Visual>& visuals) {
+    LinkDraw link;
+    if (visuals.empty()) return link;
+    bool has_box = false;
+    for (const Visual& v : visuals) {
+      GeometryFor(v.geometry, false);  // makes display lists: not inside another
+      GeometryFor(v.geometry, true);
+      has_box |= v.geometry.type == Geometry::Type::kBox;
+      link.has_coarse |= v.geometry.type == Geometry::Type::kMesh;
+    }
+    std::vector<Eigen::Vector3d> corners_L;
+    link.boxes = NewList();
+    glNewList(link.boxes, GL_COMPILE);
+    for (const Visual& v : visuals) {
+      const GeometryData& g = GeometryFor(v.geometry, false);
       for (int bits = 0; bits < 8; ++bits) {
         const Eigen::Vector3d p_G((bits & 1) ? g.max.x() : g.min.x(),
                                   (bits & 2) ? g.max.y() : g.min.y(),
@@ -482,21 +588,39 @@ struct Renderer::Impl {
       glPopMatrix();
     }
     glEndList();
-    link.closed_indices = static_cast<GLsizei>(closed_indices.size());
-    link.open_indices = static_cast<GLsizei>(open_indices.size());
-    closed_indices.insert(closed_indices.end(), open_indices.begin(), open_indices.end());
-    link.vertices = NewBuffer(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data());
-    link.indices = NewBuffer(GL_ELEMENT_ARRAY_BUFFER, closed_indices.size() * sizeof(std::uint32_t),
-                             closed_indices.data());
-    Eigen::Vector3d lo = corners_L[0], hi = corners_L[0];
-    for (const Eigen::Vector3d& p : corners_L) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+    std::tie(link.p_LCentre, link.radius) = BoundingSphere(corners_L);
+
+    // Groups, greedily in Description order: group 0 for the large visuals.
+    std::vector<std::vector<Visual>> members(1);
+    std::vector<std::vector<Eigen::Vector3d>> member_corners(1);
+    for (std::size_t i = 0; i < visuals.size(); ++i) {
+      const std::vector<Eigen::Vector3d> corners(
+          corners_L.begin() + static_cast<std::ptrdiff_t>(8 * i),
+          corners_L.begin() + static_cast<std::ptrdiff_t>(8 * i + 8));
+      std::size_t group = 0;
+      if (BoundingSphere(corners).second <= kGroupRadius) {
+        for (group = 1; group < members.size(); ++group) {
+          std::vector<Eigen::Vector3d> merged = member_corners[group];
+          merged.insert(merged.end(), corners.begin(), corners.end());
+          if (BoundingSphere(merged).second <= kGroupRadius) break;
+        }
+        if (group == members.size()) {
+          members.emplace_back();
+          member_corners.emplace_back();
+        }
+      }
+      members[group].push_back(visuals[i]);
+      member_corners[group].insert(member_corners[group].end(), corners.begin(), corners.end());
     }
-    link.p_LCentre = (lo + hi) / 2;
-    link.radius = 0;
-    for (const Eigen::Vector3d& p : corners_L)
-      link.radius = std::max(link.radius, (p - link.p_LCentre).norm());
+    for (std::size_t group = 0; group < members.size(); ++group) {
+      if (members[group].empty()) continue;
+      DrawGroup drawn;
+      drawn.solid = Upload(members[group], Version::kSolid);
+      drawn.gridded = has_box ? Upload(members[group], Version::kGridded) : drawn.solid;
+      if (link.has_coarse) drawn.coarse = Upload(members[group], Version::kCoarse);
+      std::tie(drawn.p_LCentre, drawn.radius) = BoundingSphere(member_corners[group]);
+      link.groups.push_back(drawn);
+    }
     return link;
   }
 
@@ -552,7 +676,9 @@ struct Renderer::Impl {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
-  void Draw(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, Pass pass) {
+  // `supersampling`: rendered pixels per image pixel, for the coarse threshold.
+  void Draw(const Eigen::Isometry3d& X_FC, const CameraSpec& camera, Pass pass,
+            int supersampling = 1) {
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     const double near = options.near_clip;
@@ -605,28 +731,52 @@ struct Renderer::Impl {
       return false;
     };
 
+    // Coarse links: the bounding sphere's projected diameter, at most
+    // 2 f r / (z - r), below the threshold (lit and class passes only).
+    const bool may_coarsen =
+        (pass == Pass::kLit || pass == Pass::kClasses) && options.coarse_link_px > 0;
+    const double focal_px = std::max(camera.width_px / 2.0 / std::tan(camera.horizontal_fov / 2),
+                                     camera.height_px / 2.0 / std::tan(camera.vertical_fov / 2));
+    const double coarse_px = options.coarse_link_px * supersampling;
+    auto coarse = [&](const Eigen::Vector3d& p_C, double r) {
+      const double depth = p_C.z() - r;
+      return depth > options.near_clip && 2 * focal_px * r < coarse_px * depth;
+    };
+
     constexpr auto kStride = static_cast<GLsizei>(sizeof(Vertex));
     auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
     links_drawn = 0;
     links_culled = 0;
+    links_coarse = 0;
     for (const Body& body : bodies) {
       if (!body.visible) continue;
       for (std::size_t l = 0; l < body.links.size(); ++l) {
         const LinkDraw& link = body.links[l];
         if (link.radius < 0) continue;
-        if (outside(X_CF * (body.X_FL[l] * link.p_LCentre), link.radius)) {
+        const Eigen::Vector3d p_CCentre = X_CF * (body.X_FL[l] * link.p_LCentre);
+        if (outside(p_CCentre, link.radius)) {
           ++links_culled;
           continue;
         }
         ++links_drawn;
+        const bool draw_coarse = may_coarsen && link.has_coarse && coarse(p_CCentre, link.radius);
+        links_coarse += draw_coarse ? 1 : 0;
         const Eigen::Matrix4d X_FL = body.X_FL[l].matrix();
         glPushMatrix();
         glMultMatrixd(X_FL.data());
-        if (pass == Pass::kBoxes) {
-          glCallList(link.boxes);
-        } else {
-          glBindBuffer(GL_ARRAY_BUFFER, link.vertices);
-          glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, link.indices);
+        if (pass == Pass::kBoxes) glCallList(link.boxes);
+        for (const DrawGroup& group : link.groups) {
+          if (pass == Pass::kBoxes) break;
+          if (link.groups.size() > 1 &&
+              outside(X_CF * (body.X_FL[l] * group.p_LCentre), group.radius)) {
+            continue;
+          }
+          const LinkBuffers& drawn = draw_coarse ? group.coarse
+                                     : pass == Pass::kWireframe || pass == Pass::kPoints
+                                         ? group.gridded
+                                         : group.solid;
+          glBindBuffer(GL_ARRAY_BUFFER, drawn.vertices);
+          glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, drawn.indices);
           glVertexPointer(3, GL_FLOAT, kStride, offset(offsetof(Vertex, position)));
           if (lit) glNormalPointer(GL_FLOAT, kStride, offset(offsetof(Vertex, normal)));
           if (pass == Pass::kClasses) {
@@ -634,15 +784,15 @@ struct Renderer::Impl {
           } else {
             glColorPointer(4, GL_UNSIGNED_BYTE, kStride, offset(offsetof(Vertex, rgba)));
           }
-          if (link.closed_indices > 0) {
-            glDrawElements(GL_TRIANGLES, link.closed_indices, GL_UNSIGNED_INT, nullptr);
+          if (drawn.closed_indices > 0) {
+            glDrawElements(GL_TRIANGLES, drawn.closed_indices, GL_UNSIGNED_INT, nullptr);
           }
-          if (link.open_indices > 0) {  // open meshes: not culled, lit from both sides
+          if (drawn.open_indices > 0) {  // open meshes: not culled, lit from both sides
             glDisable(GL_CULL_FACE);
             if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
             glDrawElements(
-                GL_TRIANGLES, link.open_indices, GL_UNSIGNED_INT,
-                offset(static_cast<std::size_t>(link.closed_indices) * sizeof(std::uint32_t)));
+                GL_TRIANGLES, drawn.open_indices, GL_UNSIGNED_INT,
+                offset(static_cast<std::size_t>(drawn.closed_indices) * sizeof(std::uint32_t)));
             if (lit) glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
             if (cull) glEnable(GL_CULL_FACE);
           }
@@ -659,14 +809,26 @@ struct Renderer::Impl {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }
 
-  // Reads the bottom-left w x h of the framebuffer into `out` (top row first).
-  static void ReadBack(int w, int h, GLenum format, std::size_t channels, std::uint8_t* out) {
-    glReadPixels(0, 0, w, h, format, GL_UNSIGNED_BYTE, out);
-    const std::size_t row = static_cast<std::size_t>(w) * channels;
-    for (int y = 0; y < h / 2; ++y) {
-      std::swap_ranges(out + static_cast<std::size_t>(y) * row,
-                       out + static_cast<std::size_t>(y + 1) * row,
-                       out + static_cast<std::size_t>(h - 1 - y) * row);
+  // Copies the bottom-left w x h of the framebuffer into `out` (top row
+  // first), the first `channels` of each RGBA pixel. OSMesa draws into
+  // `buffer`, ours, so it is read directly once drawing has finished:
+  // glReadPixels converted and flipped in two passes at twice the cost.
+  void ReadBack(int w, int h, std::size_t channels, std::uint8_t* out) {
+    glFinish();
+    const auto width = static_cast<std::size_t>(w);
+    const std::size_t stride = static_cast<std::size_t>(buffer_width) * 4;
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* in = buffer.data() + static_cast<std::size_t>(h - 1 - y) * stride;
+      std::uint8_t* row = out + static_cast<std::size_t>(y) * width * channels;
+      if (channels == 1) {
+        for (std::size_t x = 0; x < width; ++x) row[x] = in[4 * x];
+      } else {
+        for (std::size_t x = 0; x < width; ++x) {
+          row[3 * x] = in[4 * x];
+          row[3 * x + 1] = in[4 * x + 1];
+          row[3 * x + 2] = in[4 * x + 2];
+        }
+      }
     }
   }
 };
@@ -713,17 +875,17 @@ void Renderer::RenderCamera(const Eigen::Isometry3d& X_FC, const CameraSpec& cam
                                                      : Pass::kBoxes;
   glLineWidth(static_cast<GLfloat>(s));
   glPointSize(static_cast<GLfloat>(2 * s));
-  impl_->Draw(X_FC, rendered, pass);
+  impl_->Draw(X_FC, rendered, pass, s);
   image->Resize(camera.width_px, camera.height_px);
   if (s == 1) {
-    Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());
+    impl_->ReadBack(camera.width_px, camera.height_px, 3, image->pixels.data());
     return;
   }
   // Box filter of s x s samples per pixel, rounded to nearest.
   std::vector<std::uint8_t>& samples = impl_->samples;
   samples.resize(static_cast<std::size_t>(rendered.width_px) *
                  static_cast<std::size_t>(rendered.height_px) * 3);
-  Impl::ReadBack(rendered.width_px, rendered.height_px, GL_RGB, 3, samples.data());
+  impl_->ReadBack(rendered.width_px, rendered.height_px, 3, samples.data());
   const auto big_row = static_cast<std::size_t>(rendered.width_px) * 3;
   const auto us = static_cast<std::size_t>(s);
   const unsigned count = static_cast<unsigned>(s * s);
@@ -751,14 +913,14 @@ void Renderer::RenderClasses(const Eigen::Isometry3d& X_FC, const CameraSpec& ca
   impl_->Begin(camera, Eigen::Vector3d::Zero());
   impl_->Draw(X_FC, camera, Impl::Pass::kClasses);
   image->Resize(camera.width_px, camera.height_px);
-  Impl::ReadBack(camera.width_px, camera.height_px, GL_RED, 1, image->pixels.data());
+  impl_->ReadBack(camera.width_px, camera.height_px, 1, image->pixels.data());
 }
 
 void Renderer::RenderClearOnly(const CameraSpec& camera, RgbImage* image) {
   Impl::CheckCamera(camera);
   impl_->Begin(camera, impl_->options.background_rgb);
   image->Resize(camera.width_px, camera.height_px);
-  Impl::ReadBack(camera.width_px, camera.height_px, GL_RGB, 3, image->pixels.data());
+  impl_->ReadBack(camera.width_px, camera.height_px, 3, image->pixels.data());
 }
 
 Renderer::Stats Renderer::GetStats() const {
@@ -768,6 +930,7 @@ Renderer::Stats Renderer::GetStats() const {
   for (const auto& [key, g] : impl_->geometries) stats.open_geometries += g.closed ? 0 : 1;
   stats.links_drawn = impl_->links_drawn;
   stats.links_culled = impl_->links_culled;
+  stats.links_coarse = impl_->links_coarse;
   return stats;
 }
 
