@@ -5,3 +5,7 @@ add_library(uchile_motion safe_posture.cc inclination_estimator.cc leg_kinematic
 target_include_directories(uchile_motion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uchile_motion PUBLIC uchile_common PRIVATE uchile_warnings)
 add_subdirectory(test)
+
+# Compute time per 8 ms frame (goal: under 20 us median).
+uchile_add_benchmark(motion_benchmark SOURCES motion_benchmark.cc LABELS motion LIBS uchile_motion
+  SMOKE_ARGS --benchmark_min_time=0.05)
