@@ -36,11 +36,15 @@ void InRange(const ParamReader& reader, const char* key, double value, double lo
 
 double Gait::ground_time() const { return locus_length / ground_speed; }
 double Gait::period() const { return ground_time() / (1 - air_fraction); }
-double Gait::max_forward() const { return calibration.drift[0] + calibration.gain[0] * ground_speed; }
-double Gait::max_left() const { return calibration.drift[1] + calibration.gain[1] * ground_speed; }
+double Gait::max_forward() const {
+  return calibration.drift[0] + calibration.offset[0] + calibration.gain[0] * ground_speed;
+}
+double Gait::max_left() const {
+  return calibration.drift[1] + calibration.offset[1] + calibration.gain[1] * ground_speed;
+}
 double Gait::max_turn() const {
   const double r = std::max(std::hypot(front.x, front.y), std::hypot(rear.x, rear.y));
-  return calibration.drift[2] + calibration.gain[2] * ground_speed / (skew_multiplier * r);
+  return calibration.drift[2] + calibration.offset[2] + calibration.gain[2] * ground_speed / (skew_multiplier * r);
 }
 
 void ReadParams(ParamReader& reader, Gait* gait) {
@@ -59,16 +63,20 @@ void ReadParams(ParamReader& reader, Gait* gait) {
     ParamReader& c = reader.Child("calibration");
     std::vector<double> gain(gait->calibration.gain.begin(), gait->calibration.gain.end());
     std::vector<double> drift(gait->calibration.drift.begin(), gait->calibration.drift.end());
+    std::vector<double> offset(gait->calibration.offset.begin(), gait->calibration.offset.end());
     c.Read("gain", &gain);
     c.Read("drift", &drift);
-    if (gain.size() != 3 || drift.size() != 3) {
-      throw ConfigError(c.Where(gain.size() != 3 ? "gain" : "drift") + ": expected [forward, left, turn]");
+    c.Read("offset", &offset);
+    for (const auto& [key, values] : {std::pair{"gain", &gain}, {"drift", &drift}, {"offset", &offset}}) {
+      if (values->size() != 3) throw ConfigError(c.Where(key) + ": expected [forward, left, turn]");
     }
     for (std::size_t i = 0; i < 3; ++i) {
       if (!(gain[i] >= 0.2 && gain[i] <= 5)) throw ConfigError(c.Where("gain") + ": each must be in [0.2, 5]");
       if (!(std::abs(drift[i]) <= 0.2)) throw ConfigError(c.Where("drift") + ": each must be within +-0.2");
+      if (!(offset[i] >= 0 && offset[i] <= 0.2)) throw ConfigError(c.Where("offset") + ": each must be in [0, 0.2]");
       gait->calibration.gain[i] = gain[i];
       gait->calibration.drift[i] = drift[i];
+      gait->calibration.offset[i] = offset[i];
     }
   }
   if (reader.Has("max_speed")) {

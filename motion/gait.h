@@ -44,13 +44,15 @@ struct Gait {
   int air_points = 6;          ///< (20) air-stage points solved by inverse kinematics (joints interpolated between)
 
   /// How the walk's strokes turn into velocity, measured in UCHILSIM with
-  /// walk-probe (docs/motion.md): achieved = drift + gain * stroke velocity,
-  /// per axis [m/s, m/s, rad/s]. The walk sizes its strokes for
-  /// (command - drift) / gain, so that it achieves the command; drift is what
-  /// it makes stepping in place.
+  /// walk-probe (docs/motion.md), per axis [m/s, m/s, rad/s]:
+  ///   achieved = drift + offset * sign(u) + gain * u,   u the stroke velocity.
+  /// The walk sizes its strokes for the u that achieves the command. drift is
+  /// what it makes stepping in place; offset what any step in a direction
+  /// adds (short sideways steps carry further than their stroke).
   struct Calibration {
     std::array<double, 3> gain{1.0, 1.0, 1.0};
     std::array<double, 3> drift{0.0, 0.0, 0.0};
+    std::array<double, 3> offset{0.0, 0.0, 0.0};
   } calibration;
   /// Beyond the 20: the fastest command the walk takes, per axis alone
   /// ([m/s], [m/s], [rad/s]); a mixed command is scaled into the ellipsoid

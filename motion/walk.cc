@@ -37,10 +37,26 @@ Eigen::Vector3d ParametricWalk::OperationPoint(Leg leg) const {
   return {end.x, IsLeft(leg) ? end.y : -end.y, end.z};
 }
 
+namespace {
+
+/// The stroke velocity u with drift + offset sign(u) + gain u = v (0 inside the offset).
+double Invert(double v, const Gait::Calibration& k, std::size_t axis) {
+  const double beyond_drift = v - k.drift[axis];
+  const double beyond_offset = std::max(std::abs(beyond_drift) - k.offset[axis], 0.0);
+  return std::copysign(beyond_offset, beyond_drift) / k.gain[axis];
+}
+
+/// ... and back: the velocity a stroke velocity achieves.
+double Achieve(double u, const Gait::Calibration& k, std::size_t axis) {
+  return k.drift[axis] + (u == 0 ? 0.0 : std::copysign(k.offset[axis], u)) + k.gain[axis] * u;
+}
+
+}  // namespace
+
 WalkCommand ParametricWalk::Internal(const WalkCommand& c) const {
   if (c.zero()) return {};  // stopping: the drift is not worth correcting
   const Gait::Calibration& k = gait_.calibration;
-  return {(c.forward - k.drift[0]) / k.gain[0], (c.left - k.drift[1]) / k.gain[1], (c.turn - k.drift[2]) / k.gain[2]};
+  return {Invert(c.forward, k, 0), Invert(c.left, k, 1), Invert(c.turn, k, 2)};
 }
 
 Eigen::Vector2d ParametricWalk::Stroke(Leg leg, const WalkCommand& internal) const {
@@ -62,8 +78,8 @@ WalkCommand ParametricWalk::Clamp(const WalkCommand& request) const {
   // The strokes scaled down together, back in commanded units.
   const double scale = gait_.locus_length / longest;
   const Gait::Calibration& k = gait_.calibration;
-  return {k.drift[0] + k.gain[0] * internal.forward * scale, k.drift[1] + k.gain[1] * internal.left * scale,
-          k.drift[2] + k.gain[2] * internal.turn * scale};
+  return {Achieve(internal.forward * scale, k, 0), Achieve(internal.left * scale, k, 1),
+          Achieve(internal.turn * scale, k, 2)};
 }
 
 Eigen::Vector3d ParametricWalk::AirPoint(Leg leg, double t, const Eigen::Vector2d& stroke) const {

@@ -18,6 +18,7 @@ uchile_add_process_test(integration.determinism integration/determinism_test.py 
 uchile_add_process_test(integration.log_replay integration/log_replay_test.py LABELS protocol tools integration TIMEOUT 180)
 if(TARGET uchile-match)
   uchile_add_process_test(integration.match integration/match_test.py LABELS sim integration regression TIMEOUT 600)
+  uchile_add_process_test(integration.motion integration/motion_test.py LABELS motion integration TIMEOUT 300)
 endif()
 
 add_subdirectory(benchmark)

@@ -23,7 +23,7 @@ ground_speed: 0.69          # (17) m/s, paw speed on the ground at full stroke
 air_fraction: 0.431          # (18) of the period each paw is in the air
 lift_time: 0.0112           # (19) s, lifting stage (= descending stage)
 air_points: 6                # (20) IK points of the air stage
-calibration:                 # achieved = drift + gain * stroke velocity [m/s, m/s, rad/s]
+calibration:                 # achieved = drift + offset sign(u) + gain u, u the stroke velocity [m/s, m/s, rad/s]
   gain: [0.96, 0.88, 1.38]
   drift: [0.015, 0.0, 0.0]
 max_speed: {forward: 0.25, left: 0.16, turn: 2.0}     # m/s, m/s, rad/s: stable up to here

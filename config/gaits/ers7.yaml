@@ -23,9 +23,10 @@ ground_speed: 0.664          # (17) m/s, paw speed on the ground at full stroke
 air_fraction: 0.463          # (18) of the period each paw is in the air
 lift_time: 0.0272           # (19) s, lifting stage (= descending stage)
 air_points: 6                # (20) IK points of the air stage
-calibration:                 # achieved = drift + gain * stroke velocity [m/s, m/s, rad/s]
-  gain: [1.08, 1.10, 1.58]
+calibration:                 # achieved = drift + offset sign(u) + gain u, u the stroke velocity [m/s, m/s, rad/s]
+  gain: [1.08, 1.09, 1.58]
   drift: [0.022, 0.0, 0.0]
+  offset: [0.0, 0.0144, 0.0]
 max_speed: {forward: 0.38, left: 0.19, turn: 2.2}          # m/s, m/s, rad/s: stable up to here
 max_acceleration: {forward: 1.0, left: 1.0, turn: 6.0}   # m/s^2, m/s^2, rad/s^2
 gains: {p: 18.71, i: 0.0, d: 0.0159}

@@ -1,0 +1,5 @@
+# Scenario "walk_demo": the game stays in its initial phase while the motion
+# script walks the robots (nobody is placed or penalised meanwhile).
+initial_duration: 14    # s
+ready_duration: 1       # s
+set_duration: 1         # s
