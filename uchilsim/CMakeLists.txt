@@ -22,3 +22,13 @@ endforeach()
 add_library(uchile_sim_trial trial/trial.cc)
 target_include_directories(uchile_sim_trial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uchile_sim_trial PUBLIC uchile_sim_physics uchile_sim_model uchile_sim_field PRIVATE uchile_warnings)
+
+# The itinerary rig (kicks and get-ups played in the physics and scored) and
+# the tuner that runs it over seeds; the physics tests of the itineraries.
+add_library(uchile_sim_itinerary_rig trial/itinerary_rig.cc)
+target_include_directories(uchile_sim_itinerary_rig PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uchile_sim_itinerary_rig PUBLIC uchile_sim_trial uchile_motion PRIVATE uchile_warnings)
+add_executable(itinerary-tuner trial/itinerary_tuner_main.cc)
+target_link_libraries(itinerary-tuner PRIVATE uchile_sim_itinerary_rig uchile_warnings)
+set_target_properties(itinerary-tuner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_subdirectory(trial/test)

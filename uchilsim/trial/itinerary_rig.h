@@ -1,0 +1,74 @@
+#pragma once
+// Itinerary rig: plays a motion itinerary (motion/itinerary.h) on one robot in
+// the Trial physics and measures what it did. A kick is scored by where the
+// ball went, a get-up by when the robot stood up; the physics tests and the
+// itinerary tuner (itinerary_tuner_main.cc) share it.
+//
+// Seeds: each run draws its start from a std::mt19937_64 seeded with `seed`:
+// the robot's position jittered by up to 3 mm and its heading by up to 1 deg,
+// the ball anywhere within the kick's tolerance of its kick point, a lying
+// robot's roll by up to 5 deg.
+//
+// Frames: W field (open carpet), R the robot at its start (x forward, y left,
+// origin on the carpet below the body centre).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "motion/itinerary.h"
+#include "uchilsim/trial/trial.h"
+
+namespace uchile::sim {
+
+struct RigSetup {
+  std::string root = ".";  ///< the source tree
+  std::string model = "ERS-7";
+  /// [N*m/rad, N*m/(rad*s), N*m*s/rad] gains for itineraries that give none.
+  double p_gain = 8.0, i_gain = 0.0, d_gain = 0.02;
+};
+
+struct KickResult {
+  Eigen::Vector2d ball_start_R = Eigen::Vector2d::Zero();  ///< [m] where the ball was put
+  double distance = 0;   ///< [m] from its start to where it stopped
+  double direction = 0;  ///< [rad] of that displacement in R
+  double time = 0;       ///< [s] from the kick's start until the ball stopped (or the time-out)
+};
+
+struct GetUpResult {
+  /// [s] from the get-up's start until the robot was upright at standing
+  /// height for good (it stayed so for `hold` s); negative if never.
+  double time_up = -1;
+  double final_up_z = 0;    ///< z of B's z axis at the end
+  double final_height = 0;  ///< [m] of B's origin at the end
+  double stand_height = 0;  ///< [m] of B's origin standing in the stand posture
+};
+
+class ItineraryRig {
+ public:
+  /// `stand`: the posture the robot starts a kick from and a get-up ends near.
+  ItineraryRig(const RigSetup& setup, const motion::Itinerary& stand);
+
+  /// Stands the robot, puts the ball at the kick point (jittered), plays the
+  /// kick, then holds its last keyframe until the ball stops (at most `timeout` s).
+  KickResult Kick(const motion::Itinerary& kick, std::uint64_t seed, double timeout = 8.0);
+  /// Lays the robot on the get-up's side, lets it settle, plays the get-up and
+  /// holds its end; it must be upright within `limit` s and stay so for `hold` s.
+  GetUpResult GetUp(const motion::Itinerary& get_up, std::uint64_t seed, double limit = 5.0,
+                    double hold = 1.0);
+
+  double stand_height() const { return stand_height_; }
+  /// Called after every frame of a kick or get-up (tracing while tuning).
+  std::function<void(const Trial&)> observer;
+
+ private:
+  JointArray<double> StandPosture() const;
+  /// One frame's references `q` with the itinerary's gains (or the setup's).
+  void Command(Trial& trial, const motion::Itinerary& itinerary, const motion::MotionJoints& q);
+
+  RigSetup setup_;
+  const motion::Itinerary& stand_;
+  double stand_height_ = 0;
+};
+
+}  // namespace uchile::sim

@@ -1,0 +1,120 @@
+// itinerary-tuner: plays itinerary files in the physics over several seeds and
+// prints what they did (kick: ball distance and direction; get-up: time to
+// stand). For designing and tuning config/motions/<model>/*.yaml; a parameter
+// sweep writes variants of a file and runs them all.
+//   itinerary-tuner [--root DIR] [--model ERS-7] [--seeds N] [--stand FILE] FILE...
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+#include "uchilsim/trial/itinerary_rig.h"
+
+namespace {
+
+std::string ModelFolder(std::string model) {
+  std::string folder;
+  for (char c : model) {
+    if (c != '-') folder += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return folder;
+}
+
+void Summary(const char* what, std::vector<double> values) {
+  if (values.empty()) return;
+  std::sort(values.begin(), values.end());
+  std::printf("  %s min %.3f median %.3f max %.3f\n", what, values.front(), values[values.size() / 2],
+              values.back());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace uchile;
+  constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+  sim::RigSetup setup;
+  int seeds = 10;
+  bool trace = false;
+  std::string stand_file;
+  std::vector<std::string> files;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--root" && a + 1 < argc) {
+      setup.root = argv[++a];
+    } else if (arg == "--model" && a + 1 < argc) {
+      setup.model = argv[++a];
+    } else if (arg == "--seeds" && a + 1 < argc) {
+      seeds = std::atoi(argv[++a]);
+    } else if (arg == "--trace") {
+      trace = true;
+    } else if (arg == "--stand" && a + 1 < argc) {
+      stand_file = argv[++a];
+    } else {
+      files.push_back(arg);
+    }
+  }
+  try {
+    const RobotModel model = RobotModel::Load(std::filesystem::path(setup.root) / "models", setup.model);
+    if (stand_file.empty()) {
+      stand_file = setup.root + "/config/motions/" + ModelFolder(setup.model) + "/stand.yaml";
+    }
+    const motion::Itinerary stand = motion::LoadItinerary(stand_file, model);
+    sim::ItineraryRig rig(setup, stand);
+    if (trace) {
+      // Every 4th frame: body position, pitch and roll, height of the up axis, the ball.
+      rig.observer = [](const sim::Trial& trial) {
+        if (trial.frames() % 4 != 0) return;
+        const Eigen::Vector3d p = trial.X_WB().translation();
+        const Eigen::Matrix3d R = trial.X_WB().linear();
+        const Eigen::Vector3d ball = trial.ball().p_WBall;
+        std::printf("    t %.3f body %.3f %.3f %.3f pitch %.0f roll %.0f up %.2f ball %.3f %.3f %.3f\n",
+                    trial.time(), p.x(), p.y(), p.z(), std::asin(-R(2, 0)) * 57.3,
+                    std::atan2(R(2, 1), R(2, 2)) * 57.3, trial.up_z(), ball.x(), ball.y(), ball.z());
+      };
+    }
+    std::printf("stand height %.4f m\n", rig.stand_height());
+    for (const auto& file : files) {
+      const motion::Itinerary itinerary = motion::LoadItinerary(file, model);
+      std::printf("%s (%s, %d frames)\n", itinerary.name.c_str(), file.c_str(), itinerary.frames());
+      std::vector<double> distances, errors, times;
+      for (int seed = 0; seed < seeds; ++seed) {
+        if (itinerary.kick) {
+          const sim::KickResult r = rig.Kick(itinerary, seed);
+          const double error = std::remainder(r.direction - itinerary.kick->direction, 2 * std::numbers::pi);
+          std::printf("  seed %d ball (%.3f %.3f): %.3f m at %.1f deg (error %.1f) in %.2f s\n", seed,
+                      r.ball_start_R.x(), r.ball_start_R.y(), r.distance, r.direction * kRadToDeg,
+                      error * kRadToDeg, r.time);
+          distances.push_back(r.distance);
+          errors.push_back(std::abs(error) * kRadToDeg);
+        } else if (itinerary.kind == motion::Itinerary::Kind::kGetUp) {
+          const sim::GetUpResult r = rig.GetUp(itinerary, seed);
+          std::printf("  seed %d up after %.3f s (end up_z %.3f, height %.4f of %.4f)\n", seed, r.time_up,
+                      r.final_up_z, r.final_height, r.stand_height);
+          times.push_back(r.time_up);
+        }
+      }
+      Summary("distance [m]", distances);
+      Summary("|direction error| [deg]", errors);
+      Summary("time up [s]", times);
+      // One line to sort a sweep by: the worst seed.
+      if (!distances.empty()) {
+        std::printf("SUMMARY %s min_distance %.3f max_error_deg %.1f\n", itinerary.name.c_str(),
+                    *std::min_element(distances.begin(), distances.end()),
+                    *std::max_element(errors.begin(), errors.end()));
+      }
+      if (!times.empty()) {
+        const bool all_up = std::all_of(times.begin(), times.end(), [](double t) { return t >= 0; });
+        std::printf("SUMMARY %s worst_time_up %.3f\n", itinerary.name.c_str(),
+                    all_up ? *std::max_element(times.begin(), times.end()) : -1.0);
+      }
+    }
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "itinerary-tuner: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
