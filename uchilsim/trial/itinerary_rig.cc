@@ -1,5 +1,6 @@
 #include "uchilsim/trial/itinerary_rig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -155,6 +156,7 @@ GetUpResult ItineraryRig::GetUp(const motion::Itinerary& get_up, std::uint64_t s
     Command(trial, get_up, q);
     trial.Frame();
     if (observer) observer(trial);
+    result.max_up_z = std::max(result.max_up_z, trial.up_z());
     const bool up = trial.up_z() >= cos_limit &&
                     std::abs(trial.X_WB().translation().z() - stand_height_) < 0.02;
     if (!up) {

@@ -40,6 +40,7 @@ struct GetUpResult {
   /// height for good (it stayed so for `hold` s); negative if never.
   double time_up = -1;
   double final_up_z = 0;    ///< z of B's z axis at the end
+  double max_up_z = -1;     ///< the most upright it got
   double final_height = 0;  ///< [m] of B's origin at the end
   double stand_height = 0;  ///< [m] of B's origin standing in the stand posture
 };

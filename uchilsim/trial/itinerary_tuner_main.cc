@@ -66,8 +66,18 @@ int main(int argc, char** argv) {
     sim::ItineraryRig rig(setup, stand);
     if (trace) {
       // Every 4th frame: body position, pitch and roll, height of the up axis, the ball.
-      rig.observer = [](const sim::Trial& trial) {
-        if (trial.frames() % 4 != 0) return;
+      rig.observer = [](const sim::Trial& const_trial) {
+        if (const_trial.frames() % 4 != 0) return;
+        // The head link's origin (on the nod axis) and its skull's front-bottom edge, in W.
+        auto& trial = const_cast<sim::Trial&>(const_trial);
+        const auto& links = trial.physics().robot_description(trial.robot()).links;
+        const auto& poses = trial.physics().LinkPoses(trial.robot());
+        for (std::size_t l = 0; l < links.size(); ++l) {
+          if (links[l].name != "head") continue;
+          const Eigen::Vector3d chin = poses[l] * Eigen::Vector3d(0.08, 0, -0.017);
+          std::printf("    head %.3f %.3f %.3f chin %.3f %.3f %.3f\n", poses[l].translation().x(),
+                      poses[l].translation().y(), poses[l].translation().z(), chin.x(), chin.y(), chin.z());
+        }
         const Eigen::Vector3d p = trial.X_WB().translation();
         const Eigen::Matrix3d R = trial.X_WB().linear();
         const Eigen::Vector3d ball = trial.ball().p_WBall;
@@ -92,8 +102,8 @@ int main(int argc, char** argv) {
           errors.push_back(std::abs(error) * kRadToDeg);
         } else if (itinerary.kind == motion::Itinerary::Kind::kGetUp) {
           const sim::GetUpResult r = rig.GetUp(itinerary, seed);
-          std::printf("  seed %d up after %.3f s (end up_z %.3f, height %.4f of %.4f)\n", seed, r.time_up,
-                      r.final_up_z, r.final_height, r.stand_height);
+          std::printf("  seed %d up after %.3f s (end up_z %.3f, max %.3f, height %.4f of %.4f)\n", seed,
+                      r.time_up, r.final_up_z, r.max_up_z, r.final_height, r.stand_height);
           times.push_back(r.time_up);
         }
       }

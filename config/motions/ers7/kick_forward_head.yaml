@@ -1,8 +1,11 @@
-# Forward head kick (report §5.3.1 "Kick"), NOT YET TUNED: it moves the ball only
-# a few cm in the physics (docs/motion.md). Design: the front crouches with the
-# ball under the chin, the head nose up (nod +45); the nod then snaps down
-# (5.8 rad/s) while the front legs swing forward, so the face strikes the ball
-# forward.
+# Forward head kick (report §5.3.1 "Kick"). The front folds down (front knees at
+# 122 deg, the limit) and the rear rises (rear legs nearly straight), pitching the
+# body nose down so the lowered head sits just behind the ball, face down (tilt
+# -72, nod -15). The strike nods the face up and forward at the nod servo's top
+# speed (5.8 rad/s) while the neck tilts to -75: the face hits the ball a little
+# above its centre and it leaves rolling. Tuned with itinerary-tuner (sweeps of
+# crouch, tilt, nod and ball position); the ball must be within 5 mm of its point:
+# 7 mm nearer the head misses it.
 name: kick_forward_head
 kind: kick
 joints: [head_tilt, head_pan, head_nod,
@@ -12,14 +15,14 @@ joints: [head_tilt, head_pan, head_nod,
          rear_right_rotator, rear_right_abductor, rear_right_knee]
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
-  ball_R: [0.19, 0.0]     # [m] ball centre in R: straight ahead of the chest
-  tolerance: 0.01         # [m]
+  ball_R: [0.212, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
+  tolerance: 0.005        # [m]
   direction_deg: 0        # straight ahead
-  distance: 1.5           # [m] the target; not reached yet
+  distance: 1.75          # [m] typical roll on the carpet (median of ten seeds)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee
-  - [25,     -60,    0,  45,  -36,   8, 103,    -36,   8, 103,    -26,   8,  65,    -26,   8,  65]  # crouch, nose up
-  - [6,      -75,    0, -15,   20,   8,  40,     20,   8,  40,    -40,   8,  40,    -40,   8,  40]  # strike
-  - [25,     -75,    0, -15,   20,   8,  40,     20,   8,  40,    -40,   8,  40,    -40,   8,  40]  # follow through
+  - [25,     -72,    0, -15,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # nose down, face down
+  - [8,      -75,    0,  40,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # strike: nod up
+  - [25,     -75,    0,  40,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # follow through
   - [40,       0,    0,   0,  -23,   8,  53,    -23,   8,  53,    -26,   8,  65,    -26,   8,  65]  # back to stand

@@ -12,10 +12,10 @@ joints: [head_tilt, head_pan, head_nod,
          rear_right_rotator, rear_right_abductor, rear_right_knee]
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
-  ball_R: [0.175, 0.03]   # [m] ball centre in R: ahead of the chest, a little left
-  tolerance: 0.01         # [m]
+  ball_R: [0.18, 0.03]    # [m] ball centre in R: ahead of the chest, a little left
+  tolerance: 0.005        # [m] (the hit degrades quickly beyond it)
   direction_deg: 90       # to the robot's left
-  distance: 1.4           # [m] typical roll on the carpet (measured, ten seeds)
+  distance: 1.55          # [m] typical roll on the carpet (median of ten seeds)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee

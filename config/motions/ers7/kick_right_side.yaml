@@ -1,8 +1,9 @@
 # Right side head kick, the mirror of kick_left_side (report §5.3.1 "Kick"): the
-# front crouches (front paws 90 mm below the J1 plane) so the lowered head (tilt -75)
-# sweeps at ball height; the head turns fully left, then pans right at the pan servo's top speed (10 rad/s,
-# the fastest joint of the ERS-7) and hits the ball at the right of the chin.
-# Tuned with itinerary-tuner over ball position, crouch, nod and gains.
+# front crouches (front paws 90 mm below the J1 plane) so the lowered head
+# (tilt -75) sweeps at ball height; the head turns fully left, then pans right at
+# the pan servo's top speed (10 rad/s, the fastest joint of the ERS-7) and hits
+# the ball at the right of the chin. Tuned with itinerary-tuner over ball
+# position, crouch, nod and gains.
 name: kick_right_side
 kind: kick
 joints: [head_tilt, head_pan, head_nod,
@@ -12,10 +13,11 @@ joints: [head_tilt, head_pan, head_nod,
          rear_right_rotator, rear_right_abductor, rear_right_knee]
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
-  ball_R: [0.175, -0.03]   # [m] ball centre in R: ahead of the chest, a little right
-  tolerance: 0.01         # [m]
+  ball_R: [0.18, -0.03]   # [m] ball centre in R: ahead of the chest, a little right
+  tolerance: 0.005        # [m] (the hit degrades quickly beyond it)
   direction_deg: -90      # to the robot's right
-  distance: 1.4           # [m] typical roll on the carpet (measured, ten seeds)
+  distance: 1.45          # [m] typical roll on the carpet (median of ten seeds); 0.1 m short
+                          # of the left kick in the physics, cause unknown (docs/motion.md)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee

@@ -41,7 +41,7 @@ void ExpectKick(const char* name, double min_distance, double max_error) {
   const motion::Itinerary* kick = Ers7().library.Find(name);
   ASSERT_NE(kick, nullptr) << name;
   ItineraryRig rig = Rig();
-  std::vector<double> distances;
+  std::vector<double> distances, errors;
   for (int seed = 0; seed < kSeeds; ++seed) {
     const KickResult result = rig.Kick(*kick, seed);
     const double error = std::remainder(result.direction - kick->kick->direction, 2 * std::numbers::pi);
@@ -49,10 +49,12 @@ void ExpectKick(const char* name, double min_distance, double max_error) {
     EXPECT_LE(std::abs(error), max_error) << name << " seed " << seed << ": " << result.direction / kDeg
                                           << " deg";
     distances.push_back(result.distance);
+    errors.push_back(std::abs(error) / kDeg);
   }
   std::sort(distances.begin(), distances.end());
-  std::printf("%s: distance min %.2f median %.2f max %.2f m\n", name, distances.front(), distances[kSeeds / 2],
-              distances.back());
+  std::printf("%s: distance min %.2f median %.2f max %.2f m, |direction error| max %.1f deg\n", name,
+              distances.front(), distances[kSeeds / 2], distances.back(),
+              *std::max_element(errors.begin(), errors.end()));
 }
 
 void ExpectGetUp(const char* name) {
@@ -72,19 +74,23 @@ TEST(ItineraryPhysics, StandHoldsTheBodyLevelAtItsHeight) {
   EXPECT_NEAR(rig.stand_height(), 0.137, 0.01);
 }
 
-// What the side kicks reach today (see docs/motion.md): about 1.3-1.5 m.
-TEST(ItineraryPhysics, LeftSideKickSendsTheBallLeftOverAMetre) { ExpectKick("kick_left_side", 1.0, 20 * kDeg); }
-TEST(ItineraryPhysics, RightSideKickSendsTheBallRightOverAMetre) {
-  ExpectKick("kick_right_side", 1.0, 20 * kDeg);
+TEST(ItineraryPhysics, ForwardHeadKickSendsTheBallOneAndAHalfMetresStraightAhead) {
+  ExpectKick("kick_forward_head", 1.5, 20 * kDeg);
+}
+TEST(ItineraryPhysics, LeftSideKickSendsTheBallOneAndAHalfMetresToTheLeft) {
+  ExpectKick("kick_left_side", 1.5, 20 * kDeg);
+}
+// The mirror of the left kick rolls the ball about 0.1 m less (docs/motion.md):
+// held to what it does, 1.35 m, until that is found.
+TEST(ItineraryPhysics, RightSideKickSendsTheBallOverOnePointThreeFiveMetresToTheRight) {
+  ExpectKick("kick_right_side", 1.35, 20 * kDeg);
+}
+TEST(ItineraryPhysics, DISABLED_RightSideKickSendsTheBallOneAndAHalfMetresToTheRight) {
+  ExpectKick("kick_right_side", 1.5, 20 * kDeg);
 }
 
-// The brief's targets, not met yet: disabled so they stay compiled and
-// visible (run with --gtest_also_run_disabled_tests).
-TEST(ItineraryPhysics, DISABLED_EveryKickSendsTheBallOneAndAHalfMetresWithinTwentyDegrees) {
-  for (const char* name : {"kick_forward_head", "kick_left_side", "kick_right_side"}) {
-    ExpectKick(name, 1.5, 20 * kDeg);
-  }
-}
+// Not met yet (docs/motion.md): disabled so it stays compiled and visible
+// (--gtest_also_run_disabled_tests).
 TEST(ItineraryPhysics, DISABLED_GetsUpFromEitherSideWithinFiveSeconds) {
   ExpectGetUp("get_up_left");
   ExpectGetUp("get_up_right");
