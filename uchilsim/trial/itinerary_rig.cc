@@ -111,6 +111,45 @@ KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed,
   return result;
 }
 
+Eigen::Vector2d ItineraryRig::BallAfter(const motion::Itinerary& itinerary, const Eigen::Vector2d& ball_R,
+                                        double tolerance, std::uint64_t seed, double seconds) {
+  std::mt19937_64 random(seed);
+  const double x = Uniform(random, -0.003, 0.003), y = Uniform(random, -0.003, 0.003);
+  const double yaw = Uniform(random, -1, 1) * kDeg;
+  const double radius = tolerance * std::sqrt(Uniform(random, 0, 1));
+  const double angle = Uniform(random, -std::numbers::pi, std::numbers::pi);
+  TrialSetup trial_setup;
+  trial_setup.root = setup_.root;
+  trial_setup.model = setup_.model;
+  trial_setup.ground = TrialSetup::Ground::kOpenCarpet;
+  trial_setup.posture = StandPosture();
+  trial_setup.x = x;
+  trial_setup.y = y;
+  trial_setup.yaw = yaw;
+  const Eigen::Rotation2Dd R_WR(yaw);
+  const Eigen::Vector2d p_WR(x, y);
+  trial_setup.ball = p_WR + R_WR * (ball_R + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  Trial trial(trial_setup);
+  for (int frame = 0; frame < 30; ++frame) {
+    Command(trial, stand_, stand_.keyframes.back().q);
+    trial.Frame();
+  }
+  motion::FrameInterpolator interpolator;
+  interpolator.Reset(stand_.keyframes.back().q);
+  motion::ItineraryPlayer player;
+  player.Start(&itinerary, &interpolator);
+  motion::MotionJoints q{};
+  motion::Displacement odometry;
+  const int frames = itinerary.frames() + static_cast<int>(std::lround(seconds / Trial::kFramePeriod));
+  for (int frame = 0; frame < frames; ++frame) {
+    player.Next(&interpolator, &q, &odometry);
+    Command(trial, itinerary, q);
+    trial.Frame();
+    if (observer) observer(trial);
+  }
+  return R_WR.inverse() * (trial.ball().p_WBall.head<2>() - p_WR);
+}
+
 GetUpResult ItineraryRig::GetUp(const motion::Itinerary& get_up, std::uint64_t seed, double limit,
                                 double hold) {
   std::mt19937_64 random(seed);

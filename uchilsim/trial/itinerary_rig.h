@@ -53,6 +53,11 @@ class ItineraryRig {
   /// Stands the robot, puts the ball at the kick point (jittered), plays the
   /// kick, then holds its last keyframe until the ball stops (at most `timeout` s).
   KickResult Kick(const motion::Itinerary& kick, std::uint64_t seed, double timeout = 8.0);
+  /// Stands the robot with the ball at `ball_R` (jittered within `tolerance`),
+  /// plays `itinerary` and holds its end for `seconds`; returns where the ball
+  /// is then, in R at the start [m] (the dribble grab's check).
+  Eigen::Vector2d BallAfter(const motion::Itinerary& itinerary, const Eigen::Vector2d& ball_R,
+                            double tolerance, std::uint64_t seed, double seconds);
   /// Lays the robot on the get-up's side, lets it settle, plays the get-up and
   /// holds its end; it must be upright within `limit` s and stay so for `hold` s.
   GetUpResult GetUp(const motion::Itinerary& get_up, std::uint64_t seed, double limit = 5.0,

@@ -2,7 +2,8 @@
 // prints what they did (kick: ball distance and direction; get-up: time to
 // stand). For designing and tuning config/motions/<model>/*.yaml; a parameter
 // sweep writes variants of a file and runs them all.
-//   itinerary-tuner [--root DIR] [--model ERS-7] [--seeds N] [--stand FILE] FILE...
+//   itinerary-tuner [--root DIR] [--model ERS-7] [--seeds N] [--stand FILE] [--trace]
+//                   [--grab-x M] FILE...
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   sim::RigSetup setup;
   int seeds = 10;
   bool trace = false;
+  double grab_x = 0;  // [m] ball start for a grab; 0: not a grab (dribble_grab: 0.165)
   std::string stand_file;
   std::vector<std::string> files;
   for (int a = 1; a < argc; ++a) {
@@ -49,6 +51,8 @@ int main(int argc, char** argv) {
       setup.model = argv[++a];
     } else if (arg == "--seeds" && a + 1 < argc) {
       seeds = std::atoi(argv[++a]);
+    } else if (arg == "--grab-x" && a + 1 < argc) {
+      grab_x = std::atof(argv[++a]);
     } else if (arg == "--trace") {
       trace = true;
     } else if (arg == "--stand" && a + 1 < argc) {
@@ -100,6 +104,11 @@ int main(int argc, char** argv) {
                       error * kRadToDeg, r.time);
           distances.push_back(r.distance);
           errors.push_back(std::abs(error) * kRadToDeg);
+        } else if (itinerary.name == "dribble_grab" || grab_x > 0) {
+          // The grab: where a ball put at (grab_x, 0) is after the grab and 1 s of holding it.
+          const Eigen::Vector2d ball = rig.BallAfter(itinerary, Eigen::Vector2d(grab_x > 0 ? grab_x : 0.165, 0),
+                                                     0.005, seed, 1.0);
+          std::printf("  seed %d ball ends at (%.3f %.3f) in R\n", seed, ball.x(), ball.y());
         } else if (itinerary.kind == motion::Itinerary::Kind::kGetUp) {
           const sim::GetUpResult r = rig.GetUp(itinerary, seed);
           std::printf("  seed %d up after %.3f s (end up_z %.3f, max %.3f, height %.4f of %.4f)\n", seed,

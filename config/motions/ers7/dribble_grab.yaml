@@ -1,8 +1,12 @@
 # Dribble grab (report §5.3.1 "Switch Motion State"): the posture the dribble walk
-# starts from, the ball held between the front legs and the chin. The front paws
-# go forward and in (paws at x 160 mm, y +-57 mm, 90 mm below the J1 plane, by the
-# leg IK) on either side of a ball centred 165 mm ahead; the head comes down
-# (tilt -75, nod -15) so the chin rests on top of it. Not yet checked in the physics.
+# starts from, the ball held between the front legs and the chin. For a ball
+# centred 175 mm ahead of the body centre: the front paws reach forward and in
+# (paws 165 mm ahead, 48 mm to each side, 90 mm below the J1 plane, by the leg
+# IK), so they flank the ball's rear half; the head comes down with the face
+# tilted up (tilt -65, nod +30), which puts the chin about 1 cm above the ball's
+# top. Reaching forward slides the body back about 2 cm, so the ball ends about
+# 200 mm ahead of the body centre. Checked in the physics only standing (the ball
+# stays put under the chin); holding it while walking waits for the dribble walk.
 name: dribble_grab
 kind: posture
 joints: [head_tilt, head_pan, head_nod,
@@ -14,5 +18,5 @@ gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee
-  - [30,     -40,    0,  30,   25,  -5,  41,     25,  -5,  41,    -26,   8,  65,    -26,   8,  65]  # paws round the ball
-  - [20,     -75,    0, -15,   25,  -5,  41,     25,  -5,  41,    -26,   8,  65,    -26,   8,  65]  # chin down on it
+  - [30,     -30,    0,  30,   37,  -8,  21,     37,  -8,  21,    -26,   8,  65,    -26,   8,  65]  # paws round the ball, head up
+  - [20,     -65,    0,  30,   37,  -8,  21,     37,  -8,  21,    -26,   8,  65,    -26,   8,  65]  # chin down over it

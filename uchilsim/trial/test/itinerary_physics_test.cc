@@ -57,15 +57,21 @@ void ExpectKick(const char* name, double min_distance, double max_error) {
               *std::max_element(errors.begin(), errors.end()));
 }
 
+// Every seed (lying roll jittered by up to 5 deg): upright within 5 s, and stays up 1 s.
 void ExpectGetUp(const char* name) {
   const motion::Itinerary* get_up = Ers7().library.Find(name);
   ASSERT_NE(get_up, nullptr) << name;
   ItineraryRig rig = Rig();
+  std::vector<double> times;
   for (int seed = 0; seed < kSeeds; ++seed) {
     const GetUpResult result = rig.GetUp(*get_up, seed, 5.0, 1.0);
     EXPECT_GE(result.time_up, 0) << name << " seed " << seed << ": ended with up_z " << result.final_up_z
                                  << ", body at " << result.final_height << " m";
+    times.push_back(result.time_up);
   }
+  std::sort(times.begin(), times.end());
+  std::printf("%s: up after min %.3f median %.3f max %.3f s\n", name, times.front(), times[kSeeds / 2],
+              times.back());
 }
 
 TEST(ItineraryPhysics, StandHoldsTheBodyLevelAtItsHeight) {
@@ -85,15 +91,29 @@ TEST(ItineraryPhysics, LeftSideKickSendsTheBallOneAndAHalfMetresToTheLeft) {
 TEST(ItineraryPhysics, RightSideKickSendsTheBallOverOnePointThreeFiveMetresToTheRight) {
   ExpectKick("kick_right_side", 1.35, 20 * kDeg);
 }
+// The brief's 1.5 m, not met yet: disabled so it stays compiled and visible
+// (--gtest_also_run_disabled_tests).
 TEST(ItineraryPhysics, DISABLED_RightSideKickSendsTheBallOneAndAHalfMetresToTheRight) {
   ExpectKick("kick_right_side", 1.5, 20 * kDeg);
 }
 
-// Not met yet (docs/motion.md): disabled so it stays compiled and visible
-// (--gtest_also_run_disabled_tests).
-TEST(ItineraryPhysics, DISABLED_GetsUpFromEitherSideWithinFiveSeconds) {
-  ExpectGetUp("get_up_left");
-  ExpectGetUp("get_up_right");
+// Upright: B's z axis within 25 deg of vertical and B within 2 cm of its
+// standing height, within 5 s of the start, and still so 1 s later.
+TEST(ItineraryPhysics, GetsUpFromLyingOnTheLeftSideWithinFiveSeconds) { ExpectGetUp("get_up_left"); }
+TEST(ItineraryPhysics, GetsUpFromLyingOnTheRightSideWithinFiveSeconds) { ExpectGetUp("get_up_right"); }
+
+// The grab leaves a ball 175 mm ahead where it is (within 5 mm of it at the
+// start), under the chin: it neither kicks it away nor lets it roll. Holding it
+// while walking is the dribble walk's test, when there is one.
+TEST(ItineraryPhysics, DribbleGrabKeepsTheBallUnderTheChin) {
+  const motion::Itinerary* grab = Ers7().library.Find("dribble_grab");
+  ASSERT_NE(grab, nullptr);
+  ItineraryRig rig = Rig();
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    const Eigen::Vector2d ball_R = rig.BallAfter(*grab, Eigen::Vector2d(0.175, 0), 0.005, seed, 1.0);
+    EXPECT_NEAR(ball_R.x(), 0.175, 0.015) << "seed " << seed;
+    EXPECT_NEAR(ball_R.y(), 0, 0.01) << "seed " << seed;
+  }
 }
 
 }  // namespace
