@@ -1,8 +1,8 @@
 #include "motion/itinerary.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <set>
 
@@ -91,8 +91,8 @@ Itinerary LoadItinerary(const fs::path& file, const RobotModel& model) {
       // A small slack: limits in the URDF are radians, files are whole degrees.
       constexpr double kSlack = 1e-9;
       if (!(radians >= limits.min_position - kSlack && radians <= limits.max_position + kSlack)) {
-        throw ConfigError(where + ": " + std::string(JointName(joints[c])) + " at " + Fixed(degrees) +
-                          " deg is outside the " + model.name + " limits [" +
+        throw ConfigError(where + ": " + std::string(JointName(joints[c])) + " at " +
+                          Fixed(degrees) + " deg is outside the " + model.name + " limits [" +
                           Fixed(limits.min_position / kDegToRad) + ", " +
                           Fixed(limits.max_position / kDegToRad) + "] deg");
       }
@@ -142,10 +142,12 @@ Itinerary LoadItinerary(const fs::path& file, const RobotModel& model) {
     } else if (side == "right") {
       itinerary.lying_side = -1;
     } else {
-      throw ConfigError(reader.Where("lying_side") + ": expected left or right, got '" + side + "'");
+      throw ConfigError(reader.Where("lying_side") + ": expected left or right, got '" + side +
+                        "'");
     }
   } else if (reader.Has("lying_side")) {
-    throw ConfigError(reader.Where("lying_side") + ": only a kind: get_up itinerary lies on a side");
+    throw ConfigError(reader.Where("lying_side") +
+                      ": only a kind: get_up itinerary lies on a side");
   }
 
   reader.Finish();
@@ -153,10 +155,12 @@ Itinerary LoadItinerary(const fs::path& file, const RobotModel& model) {
 }
 
 ItineraryLibrary ItineraryLibrary::LoadFolder(const fs::path& folder, const RobotModel& model) {
-  if (!fs::is_directory(folder)) throw ConfigError(folder.string() + ": not a folder of itineraries");
+  if (!fs::is_directory(folder))
+    throw ConfigError(folder.string() + ": not a folder of itineraries");
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(folder)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());  // a fixed order, whatever the file system's
   ItineraryLibrary library;
@@ -195,7 +199,8 @@ const Itinerary* ItineraryLibrary::BestKick(double direction) const {
 
 const Itinerary* ItineraryLibrary::GetUp(int side) const {
   for (const auto& itinerary : itineraries_) {
-    if (itinerary.kind == Itinerary::Kind::kGetUp && itinerary.lying_side == side) return &itinerary;
+    if (itinerary.kind == Itinerary::Kind::kGetUp && itinerary.lying_side == side)
+      return &itinerary;
   }
   return nullptr;
 }
@@ -208,7 +213,8 @@ void ItineraryPlayer::Start(const Itinerary* itinerary, FrameInterpolator* inter
   interpolator->Reset(interpolator->reference());
 }
 
-bool ItineraryPlayer::Next(FrameInterpolator* interpolator, MotionJoints* q, Displacement* odometry) {
+bool ItineraryPlayer::Next(FrameInterpolator* interpolator, MotionJoints* q,
+                           Displacement* odometry) {
   if (itinerary_ && !interpolator->busy()) {
     if (next_ < itinerary_->keyframes.size()) {
       // Undriven joints aim at their present reference, so they hold it.

@@ -30,13 +30,14 @@ namespace uchile::motion {
 namespace {
 
 namespace fs = std::filesystem;
-using ::uchile::testing::Contains;
 using ::uchile::testing::ConfigErrorOf;
+using ::uchile::testing::Contains;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 const RobotModel& Ers7() {
-  static const RobotModel model = RobotModel::Load(fs::path(UCHILE_SOURCE_ROOT) / "models", "ERS-7");
+  static const RobotModel model =
+      RobotModel::Load(fs::path(UCHILE_SOURCE_ROOT) / "models", "ERS-7");
   return model;
 }
 
@@ -44,7 +45,8 @@ class ItineraryFiles : public ::testing::Test {
  protected:
   void SetUp() override {
     folder_ = fs::temp_directory_path() /
-              ("itinerary_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+              ("itinerary_test_" +
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(folder_);
     fs::create_directories(folder_);
   }
@@ -97,13 +99,15 @@ TEST_F(ItineraryFiles, ReadsKickBlockGainsAndLyingSide) {
   EXPECT_DOUBLE_EQ(kick.p_gain, 6);
   EXPECT_DOUBLE_EQ(kick.d_gain, 0.03);
   const Itinerary up = LoadItinerary(
-      Write("u.yaml", "name: u\nkind: get_up\nlying_side: right\njoints: [head_pan]\nkeyframes: [[1, 0]]\n"),
+      Write("u.yaml",
+            "name: u\nkind: get_up\nlying_side: right\njoints: [head_pan]\nkeyframes: [[1, 0]]\n"),
       Ers7());
   EXPECT_EQ(up.lying_side, -1);
 }
 
 TEST_F(ItineraryFiles, UnknownJointIsNamedWithFileAndField) {
-  const fs::path file = Write("bad.yaml", "name: b\nkind: other\njoints: [head_pan, tail_wag]\nkeyframes: [[1, 0, 0]]\n");
+  const fs::path file = Write(
+      "bad.yaml", "name: b\nkind: other\njoints: [head_pan, tail_wag]\nkeyframes: [[1, 0, 0]]\n");
   const std::string message = ConfigErrorOf([&] { LoadItinerary(file, Ers7()); });
   EXPECT_TRUE(Contains(message, file.string()));
   EXPECT_TRUE(Contains(message, "joints[1]"));
@@ -111,51 +115,66 @@ TEST_F(ItineraryFiles, UnknownJointIsNamedWithFileAndField) {
 }
 
 TEST_F(ItineraryFiles, NonMotionJointIsRejected) {
-  const fs::path file = Write("bad.yaml", "name: b\nkind: other\njoints: [mouth]\nkeyframes: [[1, -10]]\n");
+  const fs::path file =
+      Write("bad.yaml", "name: b\nkind: other\njoints: [mouth]\nkeyframes: [[1, -10]]\n");
   EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(file, Ers7()); }), "joints[0]: 'mouth'"));
 }
 
 TEST_F(ItineraryFiles, AngleBeyondTheModelsLimitIsNamed) {
   // head_tilt only goes down on the ERS-7 (-75 .. 0 deg).
-  const fs::path file = Write("bad.yaml", "name: b\nkind: other\njoints: [head_pan, head_tilt]\n"
-                                          "keyframes: [[1, 0, -10], [3, 0, 20]]\n");
+  const fs::path file = Write("bad.yaml",
+                              "name: b\nkind: other\njoints: [head_pan, head_tilt]\n"
+                              "keyframes: [[1, 0, -10], [3, 0, 20]]\n");
   const std::string message = ConfigErrorOf([&] { LoadItinerary(file, Ers7()); });
   EXPECT_TRUE(Contains(message, file.string() + ": keyframes[1]: head_tilt at 20.00 deg"));
   EXPECT_TRUE(Contains(message, "ERS-7"));
 }
 
 TEST_F(ItineraryFiles, WrongRowLengthIsNamed) {
-  const fs::path file = Write("bad.yaml", "name: b\nkind: other\njoints: [head_pan, head_tilt]\n"
-                                          "keyframes: [[1, 0, 0], [3, 0]]\n");
+  const fs::path file = Write("bad.yaml",
+                              "name: b\nkind: other\njoints: [head_pan, head_tilt]\n"
+                              "keyframes: [[1, 0, 0], [3, 0]]\n");
   EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(file, Ers7()); }),
                        "keyframes[1]: row of 2 values, expected 3"));
 }
 
 TEST_F(ItineraryFiles, FramesBelowOneOrFractionalAreNamed) {
-  const fs::path zero = Write("zero.yaml", "name: b\nkind: other\njoints: [head_pan]\nkeyframes: [[0, 0]]\n");
-  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(zero, Ers7()); }), "keyframes[0]: frames must be"));
-  const fs::path half = Write("half.yaml", "name: b\nkind: other\njoints: [head_pan]\nkeyframes: [[2.5, 0]]\n");
-  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(half, Ers7()); }), "keyframes[0]: frames must be"));
+  const fs::path zero =
+      Write("zero.yaml", "name: b\nkind: other\njoints: [head_pan]\nkeyframes: [[0, 0]]\n");
+  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(zero, Ers7()); }),
+                       "keyframes[0]: frames must be"));
+  const fs::path half =
+      Write("half.yaml", "name: b\nkind: other\njoints: [head_pan]\nkeyframes: [[2.5, 0]]\n");
+  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(half, Ers7()); }),
+                       "keyframes[0]: frames must be"));
 }
 
 TEST_F(ItineraryFiles, KickWithoutBallPositionIsNamed) {
   const fs::path none = Write("none.yaml", Kick(""));
-  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(none, Ers7()); }), none.string() + ": kick:"));
+  EXPECT_TRUE(
+      Contains(ConfigErrorOf([&] { LoadItinerary(none, Ers7()); }), none.string() + ": kick:"));
   const fs::path no_ball = Write("noball.yaml", Kick("kick: {direction_deg: 0, distance: 1}\n"));
-  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(no_ball, Ers7()); }), "kick.ball_R: required"));
+  EXPECT_TRUE(
+      Contains(ConfigErrorOf([&] { LoadItinerary(no_ball, Ers7()); }), "kick.ball_R: required"));
 }
 
 TEST_F(ItineraryFiles, MissingKeysUnknownKeysAndBadKindsAreNamed) {
-  const fs::path no_name = Write("a.yaml", "kind: other\njoints: [head_pan]\nkeyframes: [[1, 0]]\n");
+  const fs::path no_name =
+      Write("a.yaml", "kind: other\njoints: [head_pan]\nkeyframes: [[1, 0]]\n");
   EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(no_name, Ers7()); }), "name: required"));
   const fs::path extra = Write("b.yaml", std::string(kNod) + "speed: 3\n");
   EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(extra, Ers7()); }), "speed: unknown key"));
-  const fs::path kind = Write("c.yaml", "name: c\nkind: dance\njoints: [head_pan]\nkeyframes: [[1, 0]]\n");
+  const fs::path kind =
+      Write("c.yaml", "name: c\nkind: dance\njoints: [head_pan]\nkeyframes: [[1, 0]]\n");
   EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(kind, Ers7()); }), "kind: expected kick"));
-  const fs::path side = Write("d.yaml", "name: d\nkind: get_up\njoints: [head_pan]\nkeyframes: [[1, 0]]\n");
-  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(side, Ers7()); }), "lying_side: required"));
-  const fs::path twice = Write("e.yaml", "name: e\nkind: other\njoints: [head_pan, head_pan]\nkeyframes: [[1, 0, 0]]\n");
-  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(twice, Ers7()); }), "joints[1]: 'head_pan' is listed twice"));
+  const fs::path side =
+      Write("d.yaml", "name: d\nkind: get_up\njoints: [head_pan]\nkeyframes: [[1, 0]]\n");
+  EXPECT_TRUE(
+      Contains(ConfigErrorOf([&] { LoadItinerary(side, Ers7()); }), "lying_side: required"));
+  const fs::path twice = Write(
+      "e.yaml", "name: e\nkind: other\njoints: [head_pan, head_pan]\nkeyframes: [[1, 0, 0]]\n");
+  EXPECT_TRUE(Contains(ConfigErrorOf([&] { LoadItinerary(twice, Ers7()); }),
+                       "joints[1]: 'head_pan' is listed twice"));
 }
 
 TEST_F(ItineraryFiles, LibraryRejectsTwoFilesWithOneName) {
@@ -167,13 +186,16 @@ TEST_F(ItineraryFiles, LibraryRejectsTwoFilesWithOneName) {
 
 TEST_F(ItineraryFiles, LibraryFindsBestKickByDirectionAndGetUpBySide) {
   auto kick = [](const std::string& name, double direction_deg) {
-    return "name: " + name + "\nkind: kick\njoints: [head_pan]\nkeyframes: [[1, 0]]\nkick: {ball_R: [0.2, 0], "
-           "direction_deg: " + std::to_string(direction_deg) + ", distance: 1}\n";
+    return "name: " + name +
+           "\nkind: kick\njoints: [head_pan]\nkeyframes: [[1, 0]]\nkick: {ball_R: [0.2, 0], "
+           "direction_deg: " +
+           std::to_string(direction_deg) + ", distance: 1}\n";
   };
   Write("f.yaml", kick("forward", 0));
   Write("l.yaml", kick("left", 90));
   Write("r.yaml", kick("right", -90));
-  Write("g.yaml", "name: up_left\nkind: get_up\nlying_side: left\njoints: [head_pan]\nkeyframes: [[1, 0]]\n");
+  Write("g.yaml",
+        "name: up_left\nkind: get_up\nlying_side: left\njoints: [head_pan]\nkeyframes: [[1, 0]]\n");
   Write("notes.txt", "not an itinerary");
   const ItineraryLibrary library = ItineraryLibrary::LoadFolder(folder_, Ers7());
   EXPECT_EQ(library.all().size(), 4u);
@@ -190,13 +212,14 @@ TEST_F(ItineraryFiles, LibraryFindsBestKickByDirectionAndGetUpBySide) {
 TEST_F(ItineraryFiles, ShippedErs7AndErs210FoldersLoad) {
   const ItineraryLibrary ers7 =
       ItineraryLibrary::LoadFolder(fs::path(UCHILE_SOURCE_ROOT) / "config/motions/ers7", Ers7());
-  for (const char* name : {"stand", "kick_forward_head", "kick_left_side", "kick_right_side", "get_up_left",
-                           "get_up_right", "dribble_grab"}) {
+  for (const char* name : {"stand", "kick_forward_head", "kick_left_side", "kick_right_side",
+                           "get_up_left", "get_up_right", "dribble_grab"}) {
     EXPECT_NE(ers7.Find(name), nullptr) << name;
   }
-  const RobotModel ers210_model = RobotModel::Load(fs::path(UCHILE_SOURCE_ROOT) / "models", "ERS-210");
-  const ItineraryLibrary ers210 =
-      ItineraryLibrary::LoadFolder(fs::path(UCHILE_SOURCE_ROOT) / "config/motions/ers210", ers210_model);
+  const RobotModel ers210_model =
+      RobotModel::Load(fs::path(UCHILE_SOURCE_ROOT) / "models", "ERS-210");
+  const ItineraryLibrary ers210 = ItineraryLibrary::LoadFolder(
+      fs::path(UCHILE_SOURCE_ROOT) / "config/motions/ers210", ers210_model);
   EXPECT_NE(ers210.Find("stand"), nullptr);
 }
 

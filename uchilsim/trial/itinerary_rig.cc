@@ -42,7 +42,9 @@ ItineraryRig::ItineraryRig(const RigSetup& setup, const motion::Itinerary& stand
   stand_height_ = trial.X_WB().translation().z();
 }
 
-JointArray<double> ItineraryRig::StandPosture() const { return FullPosture(stand_.keyframes.back().q); }
+JointArray<double> ItineraryRig::StandPosture() const {
+  return FullPosture(stand_.keyframes.back().q);
+}
 
 void ItineraryRig::Command(Trial& trial, const motion::Itinerary& itinerary,
                            const motion::MotionJoints& q) {
@@ -62,7 +64,8 @@ KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed,
   // The ball anywhere in the tolerance disc (uniform over its area).
   const double radius = kick.kick->tolerance * std::sqrt(Uniform(random, 0, 1));
   const double angle = Uniform(random, -std::numbers::pi, std::numbers::pi);
-  result.ball_start_R = kick.kick->ball_R + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  result.ball_start_R =
+      kick.kick->ball_R + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
 
   TrialSetup trial_setup;
   trial_setup.root = setup_.root;
@@ -111,8 +114,9 @@ KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed,
   return result;
 }
 
-Eigen::Vector2d ItineraryRig::BallAfter(const motion::Itinerary& itinerary, const Eigen::Vector2d& ball_R,
-                                        double tolerance, std::uint64_t seed, double seconds) {
+Eigen::Vector2d ItineraryRig::BallAfter(const motion::Itinerary& itinerary,
+                                        const Eigen::Vector2d& ball_R, double tolerance,
+                                        std::uint64_t seed, double seconds) {
   std::mt19937_64 random(seed);
   const double x = Uniform(random, -0.003, 0.003), y = Uniform(random, -0.003, 0.003);
   const double yaw = Uniform(random, -1, 1) * kDeg;
@@ -128,7 +132,8 @@ Eigen::Vector2d ItineraryRig::BallAfter(const motion::Itinerary& itinerary, cons
   trial_setup.yaw = yaw;
   const Eigen::Rotation2Dd R_WR(yaw);
   const Eigen::Vector2d p_WR(x, y);
-  trial_setup.ball = p_WR + R_WR * (ball_R + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  trial_setup.ball =
+      p_WR + R_WR * (ball_R + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
   Trial trial(trial_setup);
   for (int frame = 0; frame < 30; ++frame) {
     Command(trial, stand_, stand_.keyframes.back().q);
@@ -140,7 +145,8 @@ Eigen::Vector2d ItineraryRig::BallAfter(const motion::Itinerary& itinerary, cons
   player.Start(&itinerary, &interpolator);
   motion::MotionJoints q{};
   motion::Displacement odometry;
-  const int frames = itinerary.frames() + static_cast<int>(std::lround(seconds / Trial::kFramePeriod));
+  const int frames =
+      itinerary.frames() + static_cast<int>(std::lround(seconds / Trial::kFramePeriod));
   for (int frame = 0; frame < frames; ++frame) {
     player.Next(&interpolator, &q, &odometry);
     Command(trial, itinerary, q);
@@ -169,7 +175,8 @@ GetUpResult ItineraryRig::GetUp(const motion::Itinerary& get_up, std::uint64_t s
   X_WB.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                    Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
                       .toRotationMatrix();
-  X_WB.translation() = Eigen::Vector3d(Uniform(random, -0.003, 0.003), Uniform(random, -0.003, 0.003), 0.3);
+  X_WB.translation() =
+      Eigen::Vector3d(Uniform(random, -0.003, 0.003), Uniform(random, -0.003, 0.003), 0.3);
   PhysicsWorld& physics = trial.physics();
   physics.SetRobotPose(trial.robot(), X_WB, trial_setup.posture);
   X_WB.translation().z() += 0.002 - physics.RobotLowestZ(trial.robot());

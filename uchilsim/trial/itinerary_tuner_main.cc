@@ -28,8 +28,8 @@ std::string ModelFolder(std::string model) {
 void Summary(const char* what, std::vector<double> values) {
   if (values.empty()) return;
   std::sort(values.begin(), values.end());
-  std::printf("  %s min %.3f median %.3f max %.3f\n", what, values.front(), values[values.size() / 2],
-              values.back());
+  std::printf("  %s min %.3f median %.3f max %.3f\n", what, values.front(),
+              values[values.size() / 2], values.back());
 }
 
 }  // namespace
@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const RobotModel model = RobotModel::Load(std::filesystem::path(setup.root) / "models", setup.model);
+    const RobotModel model =
+        RobotModel::Load(std::filesystem::path(setup.root) / "models", setup.model);
     if (stand_file.empty()) {
       stand_file = setup.root + "/config/motions/" + ModelFolder(setup.model) + "/stand.yaml";
     }
@@ -80,14 +81,16 @@ int main(int argc, char** argv) {
           if (links[l].name != "head") continue;
           const Eigen::Vector3d chin = poses[l] * Eigen::Vector3d(0.08, 0, -0.017);
           std::printf("    head %.3f %.3f %.3f chin %.3f %.3f %.3f\n", poses[l].translation().x(),
-                      poses[l].translation().y(), poses[l].translation().z(), chin.x(), chin.y(), chin.z());
+                      poses[l].translation().y(), poses[l].translation().z(), chin.x(), chin.y(),
+                      chin.z());
         }
         const Eigen::Vector3d p = trial.X_WB().translation();
         const Eigen::Matrix3d R = trial.X_WB().linear();
         const Eigen::Vector3d ball = trial.ball().p_WBall;
-        std::printf("    t %.3f body %.3f %.3f %.3f pitch %.0f roll %.0f up %.2f ball %.3f %.3f %.3f\n",
-                    trial.time(), p.x(), p.y(), p.z(), std::asin(-R(2, 0)) * 57.3,
-                    std::atan2(R(2, 1), R(2, 2)) * 57.3, trial.up_z(), ball.x(), ball.y(), ball.z());
+        std::printf(
+            "    t %.3f body %.3f %.3f %.3f pitch %.0f roll %.0f up %.2f ball %.3f %.3f %.3f\n",
+            trial.time(), p.x(), p.y(), p.z(), std::asin(-R(2, 0)) * 57.3,
+            std::atan2(R(2, 1), R(2, 2)) * 57.3, trial.up_z(), ball.x(), ball.y(), ball.z());
       };
     }
     std::printf("stand height %.4f m\n", rig.stand_height());
@@ -98,21 +101,22 @@ int main(int argc, char** argv) {
       for (int seed = 0; seed < seeds; ++seed) {
         if (itinerary.kick) {
           const sim::KickResult r = rig.Kick(itinerary, seed);
-          const double error = std::remainder(r.direction - itinerary.kick->direction, 2 * std::numbers::pi);
-          std::printf("  seed %d ball (%.3f %.3f): %.3f m at %.1f deg (error %.1f) in %.2f s\n", seed,
-                      r.ball_start_R.x(), r.ball_start_R.y(), r.distance, r.direction * kRadToDeg,
-                      error * kRadToDeg, r.time);
+          const double error =
+              std::remainder(r.direction - itinerary.kick->direction, 2 * std::numbers::pi);
+          std::printf("  seed %d ball (%.3f %.3f): %.3f m at %.1f deg (error %.1f) in %.2f s\n",
+                      seed, r.ball_start_R.x(), r.ball_start_R.y(), r.distance,
+                      r.direction * kRadToDeg, error * kRadToDeg, r.time);
           distances.push_back(r.distance);
           errors.push_back(std::abs(error) * kRadToDeg);
         } else if (itinerary.name == "dribble_grab" || grab_x > 0) {
           // The grab: where a ball put at (grab_x, 0) is after the grab and 1 s of holding it.
-          const Eigen::Vector2d ball = rig.BallAfter(itinerary, Eigen::Vector2d(grab_x > 0 ? grab_x : 0.165, 0),
-                                                     0.005, seed, 1.0);
+          const Eigen::Vector2d ball = rig.BallAfter(
+              itinerary, Eigen::Vector2d(grab_x > 0 ? grab_x : 0.165, 0), 0.005, seed, 1.0);
           std::printf("  seed %d ball ends at (%.3f %.3f) in R\n", seed, ball.x(), ball.y());
         } else if (itinerary.kind == motion::Itinerary::Kind::kGetUp) {
           const sim::GetUpResult r = rig.GetUp(itinerary, seed);
-          std::printf("  seed %d up after %.3f s (end up_z %.3f, max %.3f, height %.4f of %.4f)\n", seed,
-                      r.time_up, r.final_up_z, r.max_up_z, r.final_height, r.stand_height);
+          std::printf("  seed %d up after %.3f s (end up_z %.3f, max %.3f, height %.4f of %.4f)\n",
+                      seed, r.time_up, r.final_up_z, r.max_up_z, r.final_height, r.stand_height);
           times.push_back(r.time_up);
         }
       }
@@ -126,7 +130,8 @@ int main(int argc, char** argv) {
                     *std::max_element(errors.begin(), errors.end()));
       }
       if (!times.empty()) {
-        const bool all_up = std::all_of(times.begin(), times.end(), [](double t) { return t >= 0; });
+        const bool all_up =
+            std::all_of(times.begin(), times.end(), [](double t) { return t >= 0; });
         std::printf("SUMMARY %s worst_time_up %.3f\n", itinerary.name.c_str(),
                     all_up ? *std::max_element(times.begin(), times.end()) : -1.0);
       }

@@ -22,8 +22,8 @@ constexpr int kSeeds = 10;
 
 struct Shipped {
   RobotModel model = RobotModel::Load(fs::path(UCHILE_SOURCE_ROOT) / "models", "ERS-7");
-  motion::ItineraryLibrary library =
-      motion::ItineraryLibrary::LoadFolder(fs::path(UCHILE_SOURCE_ROOT) / "config/motions/ers7", model);
+  motion::ItineraryLibrary library = motion::ItineraryLibrary::LoadFolder(
+      fs::path(UCHILE_SOURCE_ROOT) / "config/motions/ers7", model);
 };
 const Shipped& Ers7() {
   static const Shipped shipped;
@@ -44,16 +44,17 @@ void ExpectKick(const char* name, double min_distance, double max_error) {
   std::vector<double> distances, errors;
   for (int seed = 0; seed < kSeeds; ++seed) {
     const KickResult result = rig.Kick(*kick, seed);
-    const double error = std::remainder(result.direction - kick->kick->direction, 2 * std::numbers::pi);
+    const double error =
+        std::remainder(result.direction - kick->kick->direction, 2 * std::numbers::pi);
     EXPECT_GE(result.distance, min_distance) << name << " seed " << seed;
-    EXPECT_LE(std::abs(error), max_error) << name << " seed " << seed << ": " << result.direction / kDeg
-                                          << " deg";
+    EXPECT_LE(std::abs(error), max_error)
+        << name << " seed " << seed << ": " << result.direction / kDeg << " deg";
     distances.push_back(result.distance);
     errors.push_back(std::abs(error) / kDeg);
   }
   std::sort(distances.begin(), distances.end());
-  std::printf("%s: distance min %.2f median %.2f max %.2f m, |direction error| max %.1f deg\n", name,
-              distances.front(), distances[kSeeds / 2], distances.back(),
+  std::printf("%s: distance min %.2f median %.2f max %.2f m, |direction error| max %.1f deg\n",
+              name, distances.front(), distances[kSeeds / 2], distances.back(),
               *std::max_element(errors.begin(), errors.end()));
 }
 
@@ -65,13 +66,14 @@ void ExpectGetUp(const char* name) {
   std::vector<double> times;
   for (int seed = 0; seed < kSeeds; ++seed) {
     const GetUpResult result = rig.GetUp(*get_up, seed, 5.0, 1.0);
-    EXPECT_GE(result.time_up, 0) << name << " seed " << seed << ": ended with up_z " << result.final_up_z
-                                 << ", body at " << result.final_height << " m";
+    EXPECT_GE(result.time_up, 0) << name << " seed " << seed << ": ended with up_z "
+                                 << result.final_up_z << ", body at " << result.final_height
+                                 << " m";
     times.push_back(result.time_up);
   }
   std::sort(times.begin(), times.end());
-  std::printf("%s: up after min %.3f median %.3f max %.3f s\n", name, times.front(), times[kSeeds / 2],
-              times.back());
+  std::printf("%s: up after min %.3f median %.3f max %.3f s\n", name, times.front(),
+              times[kSeeds / 2], times.back());
 }
 
 TEST(ItineraryPhysics, StandHoldsTheBodyLevelAtItsHeight) {
@@ -99,8 +101,12 @@ TEST(ItineraryPhysics, DISABLED_RightSideKickSendsTheBallOneAndAHalfMetresToTheR
 
 // Upright: B's z axis within 25 deg of vertical and B within 2 cm of its
 // standing height, within 5 s of the start, and still so 1 s later.
-TEST(ItineraryPhysics, GetsUpFromLyingOnTheLeftSideWithinFiveSeconds) { ExpectGetUp("get_up_left"); }
-TEST(ItineraryPhysics, GetsUpFromLyingOnTheRightSideWithinFiveSeconds) { ExpectGetUp("get_up_right"); }
+TEST(ItineraryPhysics, GetsUpFromLyingOnTheLeftSideWithinFiveSeconds) {
+  ExpectGetUp("get_up_left");
+}
+TEST(ItineraryPhysics, GetsUpFromLyingOnTheRightSideWithinFiveSeconds) {
+  ExpectGetUp("get_up_right");
+}
 
 // The grab leaves a ball 175 mm ahead where it is (within 5 mm of it at the
 // start), under the chin: it neither kicks it away nor lets it roll. Holding it
@@ -110,7 +116,8 @@ TEST(ItineraryPhysics, DribbleGrabKeepsTheBallUnderTheChin) {
   ASSERT_NE(grab, nullptr);
   ItineraryRig rig = Rig();
   for (int seed = 0; seed < kSeeds; ++seed) {
-    const Eigen::Vector2d ball_R = rig.BallAfter(*grab, Eigen::Vector2d(0.175, 0), 0.005, seed, 1.0);
+    const Eigen::Vector2d ball_R =
+        rig.BallAfter(*grab, Eigen::Vector2d(0.175, 0), 0.005, seed, 1.0);
     EXPECT_NEAR(ball_R.x(), 0.175, 0.015) << "seed " << seed;
     EXPECT_NEAR(ball_R.y(), 0, 0.01) << "seed " << seed;
   }
