@@ -1,5 +1,6 @@
-# motion: what drives the joints in the 8 ms loop. So far the safe posture and
-# the body inclination estimate; the motion engine and walk come next.
+# motion: what drives the joints in the 8 ms loop: leg kinematics, the
+# microinstruction engine, the parametric walk, itineraries (kicks, get-ups),
+# head control, odometry; the safe posture and the inclination estimate.
 add_library(uchile_motion safe_posture.cc inclination_estimator.cc leg_kinematics.cc microinstruction.cc gait.cc walk.cc
   head_control.cc itinerary.cc motion_engine.cc motion_script.cc)
 target_include_directories(uchile_motion PUBLIC ${PROJECT_SOURCE_DIR})
