@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <utility>
 
 namespace uchile::motion {
 namespace {
@@ -78,11 +79,15 @@ void MotionEngine::ReturnToWalk(const Params& params) {
   activity_ = Activity::kReturning;
 }
 
+const Itinerary* MotionEngine::Requested(const MotionRequest& request) const {
+  if (request.body == MotionRequest::Body::kKick) return library_.BestKick(request.kick_direction);
+  if (request.body == MotionRequest::Body::kItinerary) return request.itinerary;
+  return nullptr;
+}
+
 bool MotionEngine::WantsItinerary(const MotionRequest& request, const Itinerary** which) const {
-  if (request_played_) return false;  // once per request: a kick request kicks once
-  if (request.body == MotionRequest::Body::kKick) *which = library_.BestKick(request.kick_direction);
-  if (request.body == MotionRequest::Body::kItinerary) *which = request.itinerary;
-  return *which != nullptr;
+  *which = Requested(request);
+  return *which != nullptr && *which != played_;  // once per request: a kick request kicks once
 }
 
 bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output* out) {
@@ -97,9 +102,7 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
     activity_ = Activity::kStarting;
   }
   time_ += in.dt;
-  const bool asks_itinerary =
-      request.body == MotionRequest::Body::kKick || request.body == MotionRequest::Body::kItinerary;
-  if (!asks_itinerary) request_played_ = false;
+  if (Requested(request) != played_) played_ = nullptr;  // a new request may play again
 
   // Fallen: the get-up for the side it lies on (roll > 0: the left side up).
   const bool tilted = std::abs(in.body_roll) > params_.fall_angle || std::abs(in.body_pitch) > params_.fall_angle;
@@ -110,6 +113,8 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
   if (fallen && params_.auto_get_up && !getting_up) {
     if (const Itinerary* get_up = library_.GetUp(in.body_roll > 0 ? -1 : 1)) {
       walk_.Reset();
+      then_ = nullptr;
+      settle_frames_ = 0;
       StartItinerary(get_up);
     }
   }
@@ -125,6 +130,12 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
       if (!body_.busy()) activity_ = Activity::kWalking;
       break;
     case Activity::kItinerary: {
+      if (settle_frames_ > 0) {  // holding the stand before the kick that follows it
+        body_.Next(&frame, &delta);
+        for (std::size_t j = 3; j < kNumMotionJoints; ++j) q_[j] = frame[j];
+        if (--settle_frames_ == 0) StartItinerary(std::exchange(then_, nullptr));
+        break;
+      }
       const Itinerary* playing = player_.itinerary();
       const bool more = player_.Next(&body_, &frame, &delta);
       for (std::size_t j = 0; j < kNumMotionJoints; ++j) {
@@ -135,7 +146,11 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
           dribbling_ = true;
           walk_.SetGait(dribble_gait_);
         }
-        ReturnToWalk(params_);
+        if (then_) {
+          settle_frames_ = std::max(1, static_cast<int>(std::lround(params_.kick_settle_time / in.dt)));
+        } else {
+          ReturnToWalk(params_);
+        }
       }
       break;
     }
@@ -153,8 +168,14 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
         walk_.Next({}, in.dt, &q_, &delta);  // stop first, then play it
         if (!walk_.status().stepping) {
           if (wanted) {
-            StartItinerary(wanted);
-            request_played_ = !switch_state;
+            const Itinerary* stand = library_.Find("stand");
+            if (wanted->kind == Itinerary::Kind::kKick && stand) {
+              StartItinerary(stand);
+              then_ = wanted;
+            } else {
+              StartItinerary(wanted);
+            }
+            if (!switch_state) played_ = wanted;
           } else if (switch_state) {  // no grab for this model: switch the gait alone
             dribbling_ = true;
             walk_.SetGait(dribble_gait_);
@@ -190,14 +211,13 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
   y_ += s * delta.x + c * delta.y;
   theta_ = std::remainder(theta_ + delta.theta, 2 * 3.14159265358979323846);
 
-  const bool itinerary_gains = playing && playing->p_gain > 0;
+  const bool own_gains = playing && playing->p_gain > 0;
   for (std::size_t j = 0; j < kNumMotionJoints; ++j) {
     out->position.values[j] = q_[j];
-    const bool from_itinerary = itinerary_gains && (!IsHead(j) || itinerary_head);
-    if (from_itinerary) {
-      out->p_gain.values[j] = playing->p_gain;
-      out->i_gain.values[j] = playing->i_gain;
-      out->d_gain.values[j] = playing->d_gain;
+    if (playing && (!IsHead(j) || itinerary_head)) {
+      out->p_gain.values[j] = own_gains ? playing->p_gain : params_.itinerary_p_gain;
+      out->i_gain.values[j] = own_gains ? playing->i_gain : params_.itinerary_i_gain;
+      out->d_gain.values[j] = own_gains ? playing->d_gain : params_.itinerary_d_gain;
     } else if (IsHead(j)) {
       out->p_gain.values[j] = params_.head_p_gain;
       out->i_gain.values[j] = params_.head_i_gain;
@@ -235,11 +255,18 @@ void ReadParams(ParamReader& reader, MotionEngine::Params* params) {
   reader.Read("fall_angle", &params->fall_angle);
   reader.Read("fall_time", &params->fall_time);
   reader.Read("auto_get_up", &params->auto_get_up);
+  reader.Read("kick_settle_time", &params->kick_settle_time);
   if (reader.Has("head_gains")) {
     ParamReader& g = reader.Child("head_gains");
     g.Read("p", &params->head_p_gain);
     g.Read("i", &params->head_i_gain);
     g.Read("d", &params->head_d_gain);
+  }
+  if (reader.Has("itinerary_gains")) {
+    ParamReader& g = reader.Child("itinerary_gains");
+    g.Read("p", &params->itinerary_p_gain);
+    g.Read("i", &params->itinerary_i_gain);
+    g.Read("d", &params->itinerary_d_gain);
   }
   if (reader.Has("other_gains")) {
     ParamReader& g = reader.Child("other_gains");

@@ -11,7 +11,9 @@
 //   starting   from the measured joints to the walk's stand, speed-limited
 //   walking    the parametric walk (standing when the command is zero)
 //   itinerary  a kick, a get-up or another itinerary; a walking robot first
-//              stops (the walk stands at its next all-paws-down instant)
+//              stops (the walk stands at its next all-paws-down instant); a
+//              kick is played from the library's `stand`, the posture kicks
+//              were tuned from
 //   returning  from an itinerary's last keyframe back to the walk's stand
 // A fallen robot (inclination beyond fall_angle for fall_time) plays the
 // get-up for the side it lies on, whatever the request.
@@ -61,8 +63,12 @@ class MotionEngine {
     double fall_angle = 1.0;                  ///< [rad] roll or pitch beyond which the robot has fallen
     double fall_time = 0.3;                   ///< [s] ... for this long
     bool auto_get_up = true;
+    double kick_settle_time = 0.25;           ///< [s] held in the kicks' stand before a kick
     double head_p_gain = 6.0, head_i_gain = 0.0, head_d_gain = 0.02;  ///< the wire's units
     double other_p_gain = 4.0, other_d_gain = 0.02;                   ///< tail and mouth
+    /// For the joints an itinerary drives when its file gives no gains (what
+    /// uchilsim/trial/itinerary_rig.h tunes them with).
+    double itinerary_p_gain = 8.0, itinerary_i_gain = 0.0, itinerary_d_gain = 0.02;
     double tail_tilt = 0.35, tail_pan = 0.0, mouth = -0.1;            ///< [rad] held
     HeadControl::Params head;
   };
@@ -113,6 +119,7 @@ class MotionEngine {
  private:
   void StartItinerary(const Itinerary* itinerary);
   void ReturnToWalk(const Params& params);
+  const Itinerary* Requested(const MotionRequest& request) const;
   bool WantsItinerary(const MotionRequest& request, const Itinerary** which) const;
 
   const RobotModel& model_;
@@ -130,7 +137,9 @@ class MotionEngine {
   double time_ = 0;         // [s] since start, for the head scans
   double tilted_for_ = 0;   // [s] beyond the fall angle
   bool dribbling_ = false;
-  bool request_played_ = false;  // the kick or itinerary asked for has been played
+  const Itinerary* played_ = nullptr;  // the one the present request asked for, played already
+  int settle_frames_ = 0;            // left to hold before then_
+  const Itinerary* then_ = nullptr;  // played after the one running (a kick after the stand it starts from)
   double x_ = 0, y_ = 0, theta_ = 0;
 };
 

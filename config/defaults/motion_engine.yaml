@@ -5,8 +5,10 @@ transition_speed_fraction: 0.5   # back to the walk's stand after an itinerary
 fall_angle: 1.0                  # [rad] roll or pitch beyond this ...
 fall_time: 0.3                   # [s] ... this long: fallen, get up
 auto_get_up: true
+kick_settle_time: 0.25           # [s] held in the kicks' stand before a kick
 head_gains: {p: 6.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 other_gains: {p: 4.0, d: 0.02}          # tail and mouth
+itinerary_gains: {p: 8.0, i: 0.0, d: 0.02}   # joints an itinerary drives, when its file gives none
 tail_tilt: 0.35                  # [rad] held
 tail_pan: 0.0
 mouth: -0.1

@@ -13,3 +13,6 @@ uchile_add_test(motion_engine_test SOURCES motion_engine_test.cc LABELS motion u
 # Its own program: it replaces the global operator new to count allocations.
 uchile_add_test(motion_engine_allocation_test SOURCES motion_engine_allocation_test.cc LABELS motion unit
   LIBS uchile_motion)
+# Kicks, get-ups and the dribble state through the engine, in the physics.
+uchile_add_test(engine_simulation_test SOURCES engine_simulation_test.cc LABELS motion integration
+  LIBS uchile_sim_motion_trial)
