@@ -4,8 +4,6 @@
 // script until strategy makes them) and publishes the joint command and the
 // odometry with the inclination.
 
-#include <cstring>
-
 #include "apps/process_setup.h"
 #include "common/kinematics.h"
 #include "motion/inclination_estimator.h"
@@ -66,7 +64,7 @@ int EngineMain(int argc, char** argv) {
     if (const auto* state = sensors.joint_state) {
       for (std::size_t i = 0; i < kNumJoints; ++i) measured.values[i] = state->position[i];
       motion::InclinationEstimator::Inputs in;
-      std::memcpy(in.acceleration, state->acceleration, sizeof(in.acceleration));
+      for (int a = 0; a < 3; ++a) in.acceleration[a] = state->acceleration[a];  // float on the wire
       in.dt = dt;
       inclination.Update(in, &body);
     }

@@ -4,3 +4,4 @@ uchile_add_test(odometry_localizer_test SOURCES odometry_localizer_test.cc LABEL
 uchile_add_test(pose_ekf_test SOURCES pose_ekf_test.cc LABELS localization unit LIBS uchile_localization)
 uchile_add_test(single_landmark_test SOURCES single_landmark_test.cc LABELS localization unit LIBS uchile_localization)
 uchile_add_test(monte_carlo_test SOURCES monte_carlo_test.cc LABELS localization unit LIBS uchile_localization)
+uchile_add_test(ball_ekf_test SOURCES ball_ekf_test.cc LABELS localization unit LIBS uchile_localization)

@@ -191,6 +191,7 @@ TEST(GaitFileTest, ReloadingKeepsTheOldGaitWhenTheNewFileIsBad) {
   fs::remove_all(config);
   fs::create_directories(config / "gaits");
   fs::copy_file(kRoot / "config/gaits/ers7.yaml", config / "gaits/ers7.yaml");
+  fs::copy(kRoot / "config/motions", config / "motions", fs::copy_options::recursive);
   const RobotModel model = RobotModel::Load(kRoot / "models", "ERS-7");
   const RobotKinematics kinematics = RobotKinematics::Load(model);
   MotionEngine engine(model, kinematics, {}, config);

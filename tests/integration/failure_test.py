@@ -2,6 +2,7 @@
 within 2 s, with no hang; bad command lines, configs and models are clear
 errors with a non-zero exit."""
 import os
+import shutil
 import signal
 import tempfile
 import time
@@ -91,17 +92,28 @@ def config_errors_name_the_file_and_the_key():
         robot_dir = os.path.join(config, "robots", "blue1")
         os.makedirs(robot_dir)
         os.makedirs(os.path.join(config, "defaults"))
-        bad = os.path.join(robot_dir, "safe_posture.yaml")
+        for folder in ("gaits", "motions"):
+            shutil.copytree(os.path.join(ROOT, "config", folder), os.path.join(config, folder))
+        bad = os.path.join(robot_dir, "motion_engine.yaml")
         with open(bad, "w") as f:
-            f.write("speed_fraction: 0.2\np_gian: 3\n")
+            f.write("fall_time: 0.3\nfal_angle: 1\n")
         proc = run([binary("engine"), "--config", config, "--lcm-url", lcm_url("failure-config")], timeout=10)
         check(proc.returncode == 2, f"exit {proc.returncode}")
-        check(f"{bad}: p_gian: unknown key" in proc.stderr, proc.stderr)
+        check(f"{bad}: fal_angle: unknown key" in proc.stderr, proc.stderr)
         with open(bad, "w") as f:
-            f.write("posture_deg: {head_pan: left}\n")
+            f.write("head_gains: {p: left}\n")
         proc = run([binary("engine"), "--config", config, "--lcm-url", lcm_url("failure-config")], timeout=10)
-        check(proc.returncode == 2 and f"{bad}: posture_deg.head_pan: expected a number, got 'left'" in proc.stderr,
+        check(proc.returncode == 2 and f"{bad}: head_gains.p: expected a number, got 'left'" in proc.stderr,
               proc.stderr)
+        # A broken gait file is named with its key.
+        os.remove(bad)
+        gait = os.path.join(config, "gaits", "ers7.yaml")
+        with open(gait) as f:
+            text = f.read()
+        with open(gait, "w") as f:
+            f.write(text.replace("air_points: 6", "air_points: six"))
+        proc = run([binary("engine"), "--config", config, "--lcm-url", lcm_url("failure-config")], timeout=10)
+        check(proc.returncode == 2 and f"{gait}: air_points: expected" in proc.stderr, proc.stderr)
 
 
 def model_errors_name_the_file_and_the_field():
