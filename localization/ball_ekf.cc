@@ -51,6 +51,19 @@ void BallEkf::Predict(const Pose2& u, double dt) {
 
 void BallEkf::Correct(std::span<const LandmarkObservation> landmarks, const BallObservation* ball,
                       std::span<const TeammateBall> teammates) {
+  if (ball && !ball_seen_) {
+    // The first sight places the ball (linearising at an arbitrary guess, possibly
+    // the robot's own position, converges badly), with Table 1's spread.
+    const Pose2 robot = PoseOf(s_);
+    const double bearing = robot.theta + ball->azimuth;
+    s_(3) = robot.x + ball->distance * std::cos(bearing);
+    s_(4) = robot.y + ball->distance * std::sin(bearing);
+    const double sigma = ball_.At(ball->distance) + ball->distance * params_.pose.angle_sigma_whole;
+    P_.block<2, 3>(3, 0).setZero();
+    P_.block<3, 2>(0, 3).setZero();
+    P_.bottomRightCorner<2, 2>() = sigma * sigma * Eigen::Matrix2d::Identity();
+    ball_seen_ = true;
+  }
   const int m = std::min<int>(static_cast<int>(landmarks.size()), PoseEkf::kMaxObservations);
   int mates = 0;
   for (const TeammateBall& t : teammates) mates += t.age <= params_.teammate_max_age;

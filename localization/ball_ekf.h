@@ -65,6 +65,7 @@ class BallEkf {
   DispersionTable landmark_, goal_, ball_;
   State s_;
   Covariance P_;
+  bool ball_seen_ = false;  // the first sight initialises the ball
 };
 
 void ReadParams(ParamReader& reader, BallEkf::Params* params);
