@@ -73,6 +73,13 @@ int EngineMain(int argc, char** argv) {
     }
     if (const auto* estimate = runtime.Input(localization)) belief = *estimate;
 
+    if (runtime.ticks_served() % 125 == 0) {  // once a simulated second: edited gait files
+      try {
+        if (motion.ReloadGaitsIfChanged()) process.Log("reloaded " + motion.gait().source);
+      } catch (const ConfigError& e) {
+        process.Log(std::string("gait not reloaded, the old one walks on: ") + e.what());
+      }
+    }
     motion::MotionEngine::Inputs motion_in;
     motion_in.measured_position = sensors.joint_state ? &measured : nullptr;
     motion_in.body_roll = body.roll;

@@ -30,6 +30,14 @@ Microinstruction LegsToward(const RobotModel& model, const FrameInterpolator& bo
 
 }  // namespace
 
+namespace {
+std::filesystem::file_time_type TimeOf(const fs::path& file) {
+  std::error_code error;
+  const auto time = fs::last_write_time(file, error);
+  return error ? fs::file_time_type{} : time;
+}
+}  // namespace
+
 std::string ModelFileStem(const std::string& model_name) {
   std::string stem;
   for (char c : model_name) {
@@ -45,11 +53,20 @@ MotionEngine::MotionEngine(const RobotModel& model, const RobotKinematics& kinem
       params_(params),
       normal_gait_file_(config_root / "gaits" / (ModelFileStem(model.name) + ".yaml")),
       dribble_gait_file_(config_root / "gaits" / (ModelFileStem(model.name) + "_dribble.yaml")),
+      gait_times_{TimeOf(normal_gait_file_), TimeOf(dribble_gait_file_)},
       normal_gait_(LoadGait(normal_gait_file_)),
       dribble_gait_(fs::exists(dribble_gait_file_) ? LoadGait(dribble_gait_file_) : normal_gait_),
       library_(ItineraryLibrary::LoadFolder(config_root / "motions" / ModelFileStem(model.name), model)),
       walk_(kinematics, normal_gait_),
       head_control_(kinematics, params.head) {}
+
+bool MotionEngine::ReloadGaitsIfChanged() {
+  if (TimeOf(normal_gait_file_) == gait_times_[0] && TimeOf(dribble_gait_file_) == gait_times_[1]) return false;
+  gait_times_[0] = TimeOf(normal_gait_file_);  // a bad file is reported once, not every second
+  gait_times_[1] = TimeOf(dribble_gait_file_);
+  ReloadGaits();
+  return true;
+}
 
 void MotionEngine::ReloadGaits() {
   Gait normal = LoadGait(normal_gait_file_);

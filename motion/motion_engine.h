@@ -107,6 +107,9 @@ class MotionEngine {
   /// Reloads the gait files (between frames, e.g. on a file change); throws
   /// ConfigError and keeps the old gaits if a file is bad.
   void ReloadGaits();
+  /// ReloadGaits when a gait file's modification time changed since the last
+  /// load (the engine process asks once a second); true if it reloaded.
+  bool ReloadGaitsIfChanged();
 
   /// Walks `gait` from now on in the normal motion state (gait learning sets
   /// candidates between trials).
@@ -126,6 +129,7 @@ class MotionEngine {
   const RobotKinematics& kinematics_;
   Params params_;
   std::filesystem::path normal_gait_file_, dribble_gait_file_;
+  std::filesystem::file_time_type gait_times_[2]{};
   Gait normal_gait_, dribble_gait_;
   ItineraryLibrary library_;
   ParametricWalk walk_;
