@@ -22,18 +22,18 @@ double Ease(double u) { return 0.5 - 0.5 * std::cos(kPi * u); }
 }  // namespace
 
 ParametricWalk::ParametricWalk(const RobotKinematics& kinematics, const Gait& gait)
-    : kinematics_(kinematics), gait_(gait) {}
+    : kinematics_(kinematics), gait_(&gait) {}
 
-void ParametricWalk::SetGait(const Gait& gait) { gait_ = gait; }
+void ParametricWalk::SetGait(const Gait& gait) { gait_ = &gait; }
 
 void ParametricWalk::Reset() {
   status_ = {};
   stepping_ = false;
-  phase_ = gait_.air_fraction;  // an instant with all four paws down
+  phase_ = gait_->air_fraction;  // an instant with all four paws down
 }
 
 Eigen::Vector3d ParametricWalk::OperationPoint(Leg leg) const {
-  const LocusEnd& end = IsFront(leg) ? gait_.front : gait_.rear;
+  const LocusEnd& end = IsFront(leg) ? gait_->front : gait_->rear;
   return {end.x, IsLeft(leg) ? end.y : -end.y, end.z};
 }
 
@@ -55,39 +55,39 @@ double Achieve(double u, const Gait::Calibration& k, std::size_t axis) {
 
 WalkCommand ParametricWalk::Internal(const WalkCommand& c) const {
   if (c.zero()) return {};  // stopping: the drift is not worth correcting
-  const Gait::Calibration& k = gait_.calibration;
+  const Gait::Calibration& k = gait_->calibration;
   return {Invert(c.forward, k, 0), Invert(c.left, k, 1), Invert(c.turn, k, 2)};
 }
 
 Eigen::Vector2d ParametricWalk::Stroke(Leg leg, const WalkCommand& internal) const {
   const Eigen::Vector3d op = OperationPoint(leg);
-  const double turn = internal.turn * gait_.skew_multiplier;
-  return Eigen::Vector2d(internal.forward - turn * op.y(), internal.left + turn * op.x()) * gait_.ground_time();
+  const double turn = internal.turn * gait_->skew_multiplier;
+  return Eigen::Vector2d(internal.forward - turn * op.y(), internal.left + turn * op.x()) * gait_->ground_time();
 }
 
 WalkCommand ParametricWalk::Clamp(const WalkCommand& request) const {
   if (!std::isfinite(request.forward) || !std::isfinite(request.left) || !std::isfinite(request.turn)) return {};
-  const Gait::MaxSpeed& m = gait_.max_speed;
+  const Gait::MaxSpeed& m = gait_->max_speed;
   const double reach = std::hypot(request.forward / m.forward, request.left / m.left, request.turn / m.turn);
   WalkCommand within = request;
   if (reach > 1) within = {request.forward / reach, request.left / reach, request.turn / reach};
   const WalkCommand internal = Internal(within);
   double longest = 0;
   for (Leg leg : kLegs) longest = std::max(longest, Stroke(leg, internal).norm());
-  if (longest <= gait_.locus_length) return within;
+  if (longest <= gait_->locus_length) return within;
   // The strokes scaled down together, back in commanded units.
-  const double scale = gait_.locus_length / longest;
-  const Gait::Calibration& k = gait_.calibration;
+  const double scale = gait_->locus_length / longest;
+  const Gait::Calibration& k = gait_->calibration;
   return {Achieve(internal.forward * scale, k, 0), Achieve(internal.left * scale, k, 1),
           Achieve(internal.turn * scale, k, 2)};
 }
 
 Eigen::Vector3d ParametricWalk::AirPoint(Leg leg, double t, const Eigen::Vector2d& stroke) const {
-  const LocusEnd& end = IsFront(leg) ? gait_.front : gait_.rear;
-  const double air_time = gait_.air_fraction * gait_.period();
-  const double lift = gait_.lift_time;
+  const LocusEnd& end = IsFront(leg) ? gait_->front : gait_->rear;
+  const double air_time = gait_->air_fraction * gait_->period();
+  const double lift = gait_->lift_time;
   // The share of the swing made while lifting and while descending.
-  const double lift_share = gait_.lift_factor * lift / air_time;
+  const double lift_share = gait_->lift_factor * lift / air_time;
   double swing = 0, height = 0;  // swing: -1/2 (lift-off) .. +1/2 (touch-down)
   if (t < lift) {
     const double u = t / lift;
@@ -103,7 +103,7 @@ Eigen::Vector3d ParametricWalk::AirPoint(Leg leg, double t, const Eigen::Vector2
     // From the lift height to the descending height, bulging up to the air
     // height: a half-sine at shape 1, flatter (more rectangular) toward 0.
     const double base = end.lift_height + (end.descend_height - end.lift_height) * u;
-    const double bulge = std::pow(std::sin(kPi * u), 0.1 + 0.9 * gait_.shape_factor);
+    const double bulge = std::pow(std::sin(kPi * u), 0.1 + 0.9 * gait_->shape_factor);
     height = base + (end.air_height - base) * bulge;
   }
   const Eigen::Vector3d op = OperationPoint(leg);
@@ -113,13 +113,13 @@ Eigen::Vector3d ParametricWalk::AirPoint(Leg leg, double t, const Eigen::Vector2
 Eigen::Vector3d ParametricWalk::PawTarget(Leg leg, double phase, const WalkCommand& c) const {
   const double psi = std::fmod(phase + PhaseOffset(leg), 1.0);
   const Eigen::Vector2d stroke = Stroke(leg, c);
-  const double a = gait_.air_fraction;
+  const double a = gait_->air_fraction;
   if (psi >= a) {
     const double g = (psi - a) / (1 - a);  // ground: from +stroke/2 back to -stroke/2
     const Eigen::Vector3d op = OperationPoint(leg);
     return {op.x() + stroke.x() * (0.5 - g), op.y() + stroke.y() * (0.5 - g), op.z()};
   }
-  return AirPoint(leg, psi * gait_.period(), stroke);
+  return AirPoint(leg, psi * gait_->period(), stroke);
 }
 
 void ParametricWalk::Solve(Leg leg, const Eigen::Vector3d& p_B, MotionJoints* q) {
@@ -140,18 +140,18 @@ void ParametricWalk::StandPose(MotionJoints* q) const {
 void ParametricWalk::Next(const WalkCommand& request, double dt, MotionJoints* q, Displacement* odometry) {
   const WalkCommand target = Clamp(request);
   WalkCommand& c = status_.executed;
-  c.forward = Approach(c.forward, target.forward, gait_.max_acceleration.forward * dt);
-  c.left = Approach(c.left, target.left, gait_.max_acceleration.left * dt);
-  c.turn = Approach(c.turn, target.turn, gait_.max_acceleration.turn * dt);
+  c.forward = Approach(c.forward, target.forward, gait_->max_acceleration.forward * dt);
+  c.left = Approach(c.left, target.left, gait_->max_acceleration.left * dt);
+  c.turn = Approach(c.turn, target.turn, gait_->max_acceleration.turn * dt);
   c = Clamp(c);  // a gait reloaded with a shorter locus
   status_.ik_clamped = 0;
   *odometry = {};
 
   if (!c.zero()) stepping_ = true;
   if (stepping_) {
-    const double next = phase_ + dt / gait_.period();
+    const double next = phase_ + dt / gait_->period();
     // Stop where all four paws are down (a pair lands as the other lifts).
-    const double a = gait_.air_fraction;
+    const double a = gait_->air_fraction;
     if (c.zero() && target.zero()) {
       for (double stop : {a, a + 0.5, a + 1.0}) {
         if (phase_ < stop && next >= stop) {
@@ -168,11 +168,11 @@ void ParametricWalk::Next(const WalkCommand& request, double dt, MotionJoints* q
   status_.phase = phase_;
 
   const WalkCommand internal = Internal(c);
-  const double period = gait_.period(), air_time = gait_.air_fraction * period;
-  const double spacing = air_time / (gait_.air_points + 1);
+  const double period = gait_->period(), air_time = gait_->air_fraction * period;
+  const double spacing = air_time / (gait_->air_points + 1);
   for (Leg leg : kLegs) {
     const double psi = std::fmod(phase_ + PhaseOffset(leg), 1.0);
-    const bool in_air = stepping_ && psi < gait_.air_fraction;
+    const bool in_air = stepping_ && psi < gait_->air_fraction;
     status_.in_air[Index(leg)] = in_air;
     if (!in_air) {
       Solve(leg, PawTarget(leg, phase_, internal), q);
@@ -180,7 +180,7 @@ void ParametricWalk::Next(const WalkCommand& request, double dt, MotionJoints* q
     }
     // Between two IK points of the air stage: joints interpolated.
     const double t = psi * period;
-    const double i = std::min(std::floor(t / spacing), static_cast<double>(gait_.air_points));
+    const double i = std::min(std::floor(t / spacing), static_cast<double>(gait_->air_points));
     const double s = (t - i * spacing) / spacing;
     const Eigen::Vector2d stroke = Stroke(leg, internal);
     MotionJoints before = *q, after = *q;

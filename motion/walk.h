@@ -48,13 +48,15 @@ struct WalkStatus {
 
 class ParametricWalk {
  public:
+  /// `gait` (and later SetGait's) must outlive the walk: it is not copied, so
+  /// switching gaits in the frame loop allocates nothing.
   ParametricWalk(const RobotKinematics& kinematics, const Gait& gait);
 
   /// Standing at the operation points, the command zero (after a get-up).
   void Reset();
   /// A new gait (reloaded file, another motion state), from the next frame.
   void SetGait(const Gait& gait);
-  const Gait& gait() const { return gait_; }
+  const Gait& gait() const { return *gait_; }
 
   /// One 8 ms frame (dt [s]): the 12 leg joints' references into `q` (head
   /// entries untouched) and the body's displacement over the frame.
@@ -78,7 +80,7 @@ class ParametricWalk {
   void Solve(Leg leg, const Eigen::Vector3d& p_B, MotionJoints* q);
 
   const RobotKinematics& kinematics_;
-  Gait gait_;
+  const Gait* gait_;
   WalkStatus status_;
   double phase_ = 0;
   bool stepping_ = false;

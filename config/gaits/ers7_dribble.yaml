@@ -1,12 +1,9 @@
 # The ERS-7's dribbling walk (motion state "dribble", report §5.3.1; motion/gait.h,
-# docs/motion.md): the normal gait with slower strides (ground_speed) and limits,
-# walked while the ball is held between the front legs and the chin. Derived
-# from ers7.yaml and calibrated with walk-probe. The normal gait's notes follow:: the 20 parameters of the
-# report's §4, plus calibration, speed limits, accelerations and servo gains.
-# Lengths in metres in the body frame B (x forward, y left, z up; operation
-# points are the left paws', the right ones mirror them), times in seconds.
-# Evolved in UCHILSIM with CMA-ES for forward, sideways and turning walking,
-# then calibrated with walk-probe --sweep (docs/motion.md).
+# docs/motion.md): ers7.yaml with slower strides (ground_speed) and lower speed
+# limits, walked while the ball is held between the front legs and the chin;
+# calibrated with walk-probe. The 20 parameters of the report's §4, plus
+# calibration, speed limits, accelerations and servo gains; lengths in metres in
+# the body frame B (left paws' operation points; the right ones mirror them).
 name: ers7_dribble
 locus_length: 0.1124       # (1) longest ground stroke of a paw
 shape_factor: 0.946         # (8) 0 flat-topped .. 1 half-sine air stage
