@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -83,6 +84,8 @@ TEST_P(LegInverseTest, InverseOfForwardWithinATenthOfAMillimetre) {
       }
     }
   }
+  std::printf("%s %s: worst |FK(IK(p)) - p| over %d points: %.2e m\n", model.c_str(), std::string(LegName(leg)).c_str(),
+              kSteps * kSteps * kSteps, worst);
   EXPECT_LT(worst, 1e-4) << "worst distance [m]";
   EXPECT_EQ(inexact, 0);
 }
