@@ -1,0 +1,1 @@
+uchile_add_test(potential_field_test SOURCES potential_field_test.cc LABELS strategy unit LIBS uchile_strategy)
