@@ -33,7 +33,7 @@ Bus::Bus(const std::string& url, const std::string& publish_url, LogFunction log
 
 Bus::~Bus() = default;
 
-void Bus::Route(const std::string& channel_prefix, const std::string& url) {
+void Bus::Route(const std::string& channel_prefix, const std::string& url, bool publish_only) {
   if (channel_prefix.empty()) throw std::logic_error("Bus::Route: empty channel prefix");
   if (file_input_ || out_) throw std::logic_error("Bus::Route: a bus replaying a log has no routes");
   for (const RouteEntry& route : routes_) {
@@ -44,7 +44,8 @@ void Bus::Route(const std::string& channel_prefix, const std::string& url) {
       throw std::logic_error("Bus::Route(" + channel_prefix + "): '" + channel + "' is already subscribed");
     }
   }
-  routes_.push_back({channel_prefix, Open(url)});
+  routes_.push_back({channel_prefix, Open(url), publish_only});
+  if (publish_only) return;
   for (const auto& tap : receive_taps_) AddTap(*routes_.back().lcm, tap.get());
 }
 
@@ -58,6 +59,9 @@ const Bus::RouteEntry* Bus::RouteOf(std::string_view channel) const {
 
 lcm::LCM& Bus::Receiver(std::string_view channel) {
   const RouteEntry* route = RouteOf(channel);
+  if (route && route->publish_only) {
+    throw std::logic_error("Bus: '" + std::string(channel) + "' is on a publish-only route");
+  }
   return route ? *route->lcm : *in_;
 }
 
@@ -123,7 +127,9 @@ void Bus::AddTap(lcm::LCM& lcm, ReceiveTap* tap) {
 void Bus::TapReceived(const std::string& regex, RawTap on_receive) {
   receive_taps_.push_back(std::make_unique<ReceiveTap>(ReceiveTap{regex, std::move(on_receive)}));
   AddTap(*in_, receive_taps_.back().get());
-  for (RouteEntry& route : routes_) AddTap(*route.lcm, receive_taps_.back().get());
+  for (RouteEntry& route : routes_) {
+    if (!route.publish_only) AddTap(*route.lcm, receive_taps_.back().get());
+  }
 }
 
 bool Bus::PublishRaw(const std::string& channel, const void* data, std::size_t size) {

@@ -191,7 +191,10 @@ class Bus {
   /// longest matching prefix wins, other channels stay on the main URL. Call
   /// before subscribing to any channel under the prefix (std::logic_error
   /// otherwise). Throws ConfigError naming the URL when LCM cannot open it.
-  void Route(const std::string& channel_prefix, const std::string& url);
+  /// A `publish_only` route is never read here (no subscriptions, no receive
+  /// taps), so LCM opens no receiving socket and its packets are not looped
+  /// back to this process (the simulator's ground truth).
+  void Route(const std::string& channel_prefix, const std::string& url, bool publish_only = false);
 
   /// Subscribes to `channel`, keeping the last `keep` messages. `max_bytes`
   /// bounds what is even decoded.
@@ -251,6 +254,7 @@ class Bus {
   struct RouteEntry {
     std::string prefix;
     std::unique_ptr<lcm::LCM> lcm;
+    bool publish_only = false;
   };
   struct ReceiveTap {
     std::string regex;

@@ -38,6 +38,8 @@ std::string RobotBusUrl(const std::string& base_url, int robot_index) {
   return base_url.substr(0, colon + 1) + std::to_string(robot_port) + base_url.substr(end);
 }
 
+std::string GroundTruthBusUrl(const std::string& base_url) { return RobotBusUrl(base_url, 8); }
+
 std::string TeamChannel(std::string_view team) { return "team_" + std::string(team); }
 
 std::string CheckRobotName(std::string_view robot) {

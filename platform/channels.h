@@ -40,6 +40,9 @@ struct RobotChannels {
 /// port PORT + 1 + robot_index. Throws ConfigError naming the URL when it is
 /// not a udpm URL with a port, or the port would leave 1..65535.
 std::string RobotBusUrl(const std::string& base_url, int robot_index);
+/// The simulation-only bus of `ground_truth`: PORT+9, after the eight robots'.
+/// No robot process listens there (nor should: it is the simulator's truth).
+std::string GroundTruthBusUrl(const std::string& base_url);
 
 /// "team_blue" or "team_red": team messages relayed to a team.
 std::string TeamChannel(std::string_view team);

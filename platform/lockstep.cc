@@ -244,7 +244,7 @@ void LockstepClock::PublishTick() {
     message.num_inputs = static_cast<int16_t>(message.inputs.size());
     bus_.Publish(robot + "/tick", message);
   }
-  PublishClock(/*end_of_run=*/false);
+  if (tick_ % std::max(options_.clock_period_ticks, 1) == 0) PublishClock(/*end_of_run=*/false);
   tick_published_ = Clock::now();
 }
 

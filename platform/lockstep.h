@@ -138,6 +138,10 @@ class LockstepClock {
     bool paced = false;          ///< lockstep, but never faster than the wall clock (for viewing, recording)
     int ack_timeout_ms = 1000;   ///< a process silent this long is named and the run stops
     int start_timeout_ms = 10000;  ///< how long to wait for every hello
+    /// sim_clock_t every this many ticks (and at the end of the run): the robot
+    /// processes read only its end-of-run flag, and each one on the main bus
+    /// wakes every process of the match (4 v 4: +30 % speed at 125 against 1).
+    int clock_period_ticks = 125;
   };
 
   /// Per-tick timing, for benchmarks and the run summary.
@@ -167,7 +171,7 @@ class LockstepClock {
   /// Declares that `process` of `robot` serves this tick.
   void Serve(const ProcessName& name);
 
-  /// Publishes every robot's tick_t, then sim_clock_t.
+  /// Publishes every robot's tick_t, then (every clock_period_ticks) sim_clock_t.
   void PublishTick();
 
   /// Lockstep: waits for every acknowledgement of the tick, and for every

@@ -211,6 +211,18 @@ TEST_F(BusTest, ReceiveTapsSeeEveryRouteEvenOnesAddedLater) {
   EXPECT_EQ(seen, (std::vector<std::string>{"blue1/odometry", "blue3/odometry", "red4/odometry"}));
 }
 
+TEST_F(BusTest, APublishOnlyRouteIsNeverReadHere) {
+  std::vector<std::string> received, published;
+  bus_.TapReceived(".*", [&](const std::string& channel, const void*, std::size_t) { received.push_back(channel); });
+  bus_.TapPublished([&](const std::string& channel, const void*, std::size_t) { published.push_back(channel); });
+  bus_.Route("ground_truth", kMemq, /*publish_only=*/true);
+  ASSERT_TRUE(bus_.Publish("ground_truth", GoodJointState(8000)));
+  Drain();
+  EXPECT_EQ(published, std::vector<std::string>{"ground_truth"});  // recorded as sent
+  EXPECT_TRUE(received.empty());                                    // not read back
+  EXPECT_THROW(bus_.Subscribe<uchile_msgs::joint_state_t>("ground_truth"), std::logic_error);
+}
+
 TEST_F(BusTest, RoutingAChannelAlreadySubscribedIsALogicError) {
   JointStates();
   EXPECT_THROW(bus_.Route("blue1/", kMemq), std::logic_error);

@@ -188,6 +188,9 @@ struct Simulator::Impl {
         bus->Route(entry.name + "/", platform::RobotBusUrl(o.lcm_url, RobotIndex(*id)));
       }
     }
+    // The ground truth on a bus of its own: every tick, and no robot process woken by it.
+    bus->Route(std::string(platform::kGroundTruthChannel), platform::GroundTruthBusUrl(o.lcm_url),
+               /*publish_only=*/true);
     LockstepClock::Options clock_options;
     clock_options.period_us = kPeriodUs;
     clock_options.lockstep = !o.real_time;
