@@ -27,6 +27,9 @@ Usage: )" + program + R"( [options]
   --robot-lcm-url URL the robot's own channels (<robot>/...) on a bus of their own, e.g.
                       udpm://239.255.76.67:7668?ttl=0 (default: all on --lcm-url);
                       uchile-match gives every robot one
+  --camera-lcm-url URL the robot's camera frames (<robot>/camera) on a bus of their own, so
+                      that the 100 kB frames reach only the perceptual process (uchile-match
+                      gives every robot one; default: with the robot's other channels)
   --config DIR        config folder (default <root>/config)
   --models DIR        models folder (default <root>/models)
   --scenario NAME     config layer between robots/<robot> and defaults
@@ -55,6 +58,7 @@ Exit status: 0 at the end of the run, 2 for bad options, config or model,
     else if (arg == "--model") options.model = value();
     else if (arg == "--lcm-url") options.lcm_url = value();
     else if (arg == "--robot-lcm-url") options.robot_lcm_url = value();
+    else if (arg == "--camera-lcm-url") options.camera_lcm_url = value();
     else if (arg == "--config") options.config_dir = value();
     else if (arg == "--models") options.models_dir = value();
     else if (arg == "--scenario") options.scenario = value();
@@ -72,8 +76,9 @@ Exit status: 0 at the end of the run, 2 for bad options, config or model,
   if (!options.output_url.empty() && options.replay_log.empty()) {
     throw ConfigError("--output-url: only with --replay");
   }
-  if (!options.robot_lcm_url.empty() && !options.replay_log.empty()) {
-    throw ConfigError("--robot-lcm-url: not with --replay (a replay reads one log)");
+  if ((!options.robot_lcm_url.empty() || !options.camera_lcm_url.empty()) && !options.replay_log.empty()) {
+    throw ConfigError(std::string(options.robot_lcm_url.empty() ? "--camera-lcm-url" : "--robot-lcm-url") +
+                      ": not with --replay (a replay reads one log)");
   }
   if (options.config_dir.empty()) options.config_dir = ProjectRoot() + "/config";
   if (options.models_dir.empty()) options.models_dir = ProjectRoot() + "/models";
@@ -127,6 +132,7 @@ ProcessContext::ProcessContext(ProcessOptions options, std::string process, bool
   if (options_.replay_log.empty()) {
     live_bus_ = std::make_unique<platform::Bus>(options_.lcm_url, "", log);
     if (!options_.robot_lcm_url.empty()) live_bus_->Route(options_.robot + "/", options_.robot_lcm_url);
+    if (!options_.camera_lcm_url.empty()) live_bus_->Route(channels_.camera, options_.camera_lcm_url);
     robot_ = std::make_unique<platform::LcmRobot>(*live_bus_, model_, link);
   } else {
     const std::string out = options_.output_url.empty() ? options_.lcm_url : options_.output_url;

@@ -20,6 +20,7 @@ struct ProcessOptions {
   std::string model = "ERS-7";
   std::string lcm_url = platform::kDefaultLcmUrl;
   std::string robot_lcm_url;  ///< non-empty: the robot's own channels ("<robot>/...") go on this bus
+  std::string camera_lcm_url;  ///< non-empty: "<robot>/camera" goes on this bus
   std::string config_dir;  ///< default: <root>/config
   std::string models_dir;  ///< default: <root>/models
   std::string scenario;

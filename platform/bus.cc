@@ -165,6 +165,12 @@ int Bus::Handle(int timeout_ms) {
   return 0;
 }
 
+int Bus::ReceivedAfter(int64_t utime) const {
+  int count = 0;
+  for (const auto& [name, inbox] : inboxes_) count += inbox->CountAfter(utime);
+  return count;
+}
+
 ChannelStats Bus::TotalStats() const {
   ChannelStats total;
   for (const auto& [name, inbox] : inboxes_) {

@@ -46,6 +46,8 @@ class InboxBase {
 
   /// True when a message with this utime is kept.
   virtual bool Has(int64_t utime) const = 0;
+  /// Kept messages stamped later than `utime`.
+  virtual int CountAfter(int64_t utime) const = 0;
   const std::string& channel() const { return channel_; }
   const ChannelStats& stats() const { return stats_; }
 
@@ -101,6 +103,11 @@ class Inbox final : public InboxBase {
       : InboxBase(std::move(channel), max_bytes), slots_(keep ? keep : 1), check_(std::move(check)) {}
 
   bool Has(int64_t utime) const override { return Find(utime) != nullptr; }
+  int CountAfter(int64_t utime) const override {
+    int count = 0;
+    for (const auto& slot : slots_) count += slot.valid && slot.msg.utime > utime;
+    return count;
+  }
 
   /// The kept message with this utime, or nullptr.
   const Msg* Find(int64_t utime) const {
@@ -165,6 +172,9 @@ class Listener final : public InboxBase {
   Listener(std::string channel, std::size_t max_bytes, Callback callback, Check check)
       : InboxBase(std::move(channel), max_bytes), callback_(std::move(callback)), check_(std::move(check)) {}
   bool Has(int64_t) const override { return false; }
+  /// Nothing is kept; listened channels (ticks, acks, hellos, the clock) carry
+  /// nothing that could overtake a tick's inputs.
+  int CountAfter(int64_t) const override { return 0; }
 
  private:
   Outcome Receive(const void* data, std::size_t size, std::string* why) override {
@@ -224,6 +234,8 @@ class Bus {
 
   /// The inbox of a subscribed channel, or nullptr.
   InboxBase* Find(std::string_view channel) const;
+  /// Kept messages, over every inbox, stamped later than `utime`.
+  int ReceivedAfter(int64_t utime) const;
 
   /// Encodes and publishes; false (and counted) when LCM refuses.
   template <typename Msg>

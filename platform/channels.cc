@@ -39,6 +39,9 @@ std::string RobotBusUrl(const std::string& base_url, int robot_index) {
 }
 
 std::string GroundTruthBusUrl(const std::string& base_url) { return RobotBusUrl(base_url, 8); }
+std::string CameraBusUrl(const std::string& base_url, int robot_index) {
+  return RobotBusUrl(base_url, 9 + robot_index);
+}
 
 std::string TeamChannel(std::string_view team) { return "team_" + std::string(team); }
 

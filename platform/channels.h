@@ -43,6 +43,9 @@ std::string RobotBusUrl(const std::string& base_url, int robot_index);
 /// The simulation-only bus of `ground_truth`: PORT+9, after the eight robots'.
 /// No robot process listens there (nor should: it is the simulator's truth).
 std::string GroundTruthBusUrl(const std::string& base_url);
+/// Robot `robot_index`'s camera bus: PORT+10+index. Only its perceptual
+/// process reads it: the frames wake neither the engine nor the simulator.
+std::string CameraBusUrl(const std::string& base_url, int robot_index);
 
 /// "team_blue" or "team_red": team messages relayed to a team.
 std::string TeamChannel(std::string_view team);

@@ -118,12 +118,18 @@ LockstepParticipant::Next LockstepParticipant::AwaitTick() {
         }
         if (bus_.Handle(std::max(1, MillisecondsUntil(deadline))) < 0) return Next::kInputEnded;
       }
-      // The acknowledgement's counters, taken now: everything received on the
-      // robot's channels up to its tick is fixed by the protocol, what comes
-      // later (a peer's outputs of this tick) is not. Accepted clock messages
-      // are left out: on a robot bus of its own the tick and the clock travel
-      // on different sockets, so their order is not fixed either.
+      // The acknowledgement's counters, taken now. What the protocol fixes is
+      // every message stamped before the tick and the tick's listed inputs;
+      // anything else stamped at or after it (a peer's outputs of this tick,
+      // which may overtake a camera frame travelling on another socket) may or
+      // may not be in yet, so it is left out. So are accepted clock messages:
+      // they travel on the main bus, in no fixed order with the robot's.
       counters_ = bus_.TotalStats();
+      counters_.received -= bus_.ReceivedAfter(tick_.utime - 1);
+      for (const auto& input : tick_.inputs) {
+        const InboxBase* inbox = bus_.Find(input.channel);
+        if (input.utime >= tick_.utime && inbox && inbox->Has(input.utime)) ++counters_.received;
+      }
       if (const InboxBase* clock = bus_.Find(kClockChannel)) counters_.received -= clock->stats().received;
       ++ticks_served_;
       return Next::kServe;

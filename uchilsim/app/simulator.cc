@@ -186,6 +186,9 @@ struct Simulator::Impl {
     for (const SceneRobot& entry : scene.robots) {
       if (const auto id = ParseRobotName(entry.name)) {
         bus->Route(entry.name + "/", platform::RobotBusUrl(o.lcm_url, RobotIndex(*id)));
+        // The camera frames (100 kB each) on a bus only the perceptual process reads.
+        bus->Route(platform::RobotChannels(entry.name).camera, platform::CameraBusUrl(o.lcm_url, RobotIndex(*id)),
+                   /*publish_only=*/true);
       }
     }
     // The ground truth on a bus of its own: every tick, and no robot process woken by it.
@@ -242,6 +245,9 @@ struct Simulator::Impl {
                                          "--config", (fs::path(o.root) / "config").string(),
                                          "--models", (fs::path(o.root) / "models").string()};
         if (!o.scenario.empty()) argv.insert(argv.end(), {"--scenario", o.scenario});
+        if (std::string(process) == "perceptual") {
+          argv.insert(argv.end(), {"--camera-lcm-url", platform::CameraBusUrl(o.lcm_url, RobotIndex(robot.id))});
+        }
         processes.Spawn(robot.name + "/" + process, argv,
                         (fs::path(o.output_dir) / "logs" / (robot.name + "_" + process + ".log")).string());
       }
