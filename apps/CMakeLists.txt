@@ -5,7 +5,7 @@ target_compile_definitions(uchile_process PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_S
 target_link_libraries(uchile_process PUBLIC uchile_platform PRIVATE uchile_warnings)
 
 add_executable(perceptual perceptual_main.cc)
-target_link_libraries(perceptual PRIVATE uchile_process uchile_localization uchile_warnings)
+target_link_libraries(perceptual PRIVATE uchile_process uchile_localization uchile_perception uchile_warnings)
 
 add_executable(engine engine_main.cc)
 target_link_libraries(engine PRIVATE uchile_process uchile_motion uchile_warnings)

@@ -1,11 +1,17 @@
 // The perceptual process: vision + localization, one tick per camera frame.
 // Reads the camera frame (with the camera pose at exposure) and the engine's
 // odometry, and publishes the frame's percepts and the localization estimate.
-// Vision modules and the EKF/MCL join the pipeline in their issues; until
-// then percepts carry the camera pose only and localization is dead reckoning.
+// Vision (perception/vision.h) runs on every frame: objects with distances and
+// azimuths; line points join with the visual sonar. The EKF/MCL join in their
+// issue; until then localization is dead reckoning.
+
+#include <algorithm>
+#include <filesystem>
 
 #include "apps/process_setup.h"
+#include "common/kinematics.h"
 #include "localization/odometry_localizer.h"
+#include "perception/vision.h"
 #include "platform/message_checks.h"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
@@ -14,6 +20,54 @@
 namespace {
 
 using namespace uchile;
+
+static_assert(static_cast<int>(perception::ObjectKind::kBall) ==
+                  uchile_msgs::object_percept_t::KIND_BALL &&
+              static_cast<int>(perception::ObjectKind::kBeaconPinkOverYellow) ==
+                  uchile_msgs::object_percept_t::KIND_BEACON_PINK_OVER_YELLOW &&
+              static_cast<int>(perception::ObjectKind::kBeaconSkyblueOverPink) ==
+                  uchile_msgs::object_percept_t::KIND_BEACON_SKYBLUE_OVER_PINK &&
+              static_cast<int>(perception::ObjectKind::kGoalSkyblue) ==
+                  uchile_msgs::object_percept_t::KIND_GOAL_SKYBLUE &&
+              static_cast<int>(perception::ObjectKind::kRobotBlue) ==
+                  uchile_msgs::object_percept_t::KIND_ROBOT_BLUE,
+              "perception::ObjectKind follows object_percept_t's KIND_ constants");
+
+// The frame's row vectors into contiguous planes (the frame passed CheckCameraFrame:
+// its size is the model's, every row `width` long).
+void CopyPlanes(const uchile_msgs::camera_frame_t& frame, perception::YuvImage* image) {
+  image->Resize(frame.width, frame.height);
+  for (int row = 0; row < frame.height; ++row) {
+    const std::size_t at = image->Index(0, row);
+    const std::size_t n = std::min<std::size_t>(frame.width, frame.y[row].size());
+    std::copy_n(frame.y[row].begin(), n, image->y.begin() + at);
+    std::copy_n(frame.u[row].begin(), std::min(n, frame.u[row].size()), image->u.begin() + at);
+    std::copy_n(frame.v[row].begin(), std::min(n, frame.v[row].size()), image->v.begin() + at);
+  }
+}
+
+void FillObjects(const perception::ObjectDetector::Output& found,
+                 uchile_msgs::vision_percepts_t* percepts) {
+  percepts->objects.resize(found.num_objects);  // capacity reserved: no allocation
+  percepts->num_objects = static_cast<std::int16_t>(found.num_objects);
+  for (int i = 0; i < found.num_objects; ++i) {
+    const perception::ObjectPercept& o = found.objects[i];
+    uchile_msgs::object_percept_t& m = percepts->objects[i];
+    m.kind = static_cast<std::int8_t>(o.kind);
+    m.distance = static_cast<float>(o.distance);
+    m.azimuth = static_cast<float>(o.azimuth);
+    m.distance_confidence = static_cast<float>(o.distance_confidence);
+    m.azimuth_confidence = static_cast<float>(o.azimuth_confidence);
+    m.detection_confidence = static_cast<float>(o.detection_confidence);
+    m.wholly_in_image = o.wholly_in_image;
+    m.image_left_px = static_cast<std::int16_t>(o.left);
+    m.image_top_px = static_cast<std::int16_t>(o.top);
+    m.image_right_px = static_cast<std::int16_t>(o.right);
+    m.image_bottom_px = static_cast<std::int16_t>(o.bottom);
+  }
+  percepts->num_line_points = 0;
+  percepts->line_points.clear();
+}
 
 int PerceptualMain(int argc, char** argv) {
   apps::ProcessContext process(
@@ -27,17 +81,34 @@ int PerceptualMain(int argc, char** argv) {
                                                                     platform::CheckOdometry);
 
   localization::OdometryLocalizer localizer(process.Load<localization::OdometryLocalizer::Params>("odometry_localizer"));
+  const auto vision_params = process.Load<perception::Vision::Params>("vision");
+  const std::filesystem::path config_dir = process.options().config_dir.empty()
+                                               ? std::filesystem::path(apps::ProjectRoot()) / "config"
+                                               : std::filesystem::path(process.options().config_dir);
+  const RobotKinematics kinematics = RobotKinematics::Load(process.model());
+  perception::Vision vision(vision_params,
+                            perception::ColourTable::Load(config_dir / vision_params.colour_table),
+                            process.Load<perception::ObjectDetector::Params>("object_detector"),
+                            process.model().camera, kinematics);
   process.LogParameterOrigins();
+  process.Log("colour table " + (config_dir / vision_params.colour_table).string());
 
   localization::OdometryLocalizer::Inputs motion{};
   localization::OdometryLocalizer::Output estimate{};
   uchile_msgs::vision_percepts_t percepts{};
+  percepts.objects.reserve(perception::ObjectDetector::kMaxObjects);
+  perception::YuvImage image;
+  perception::Vision::Output seen;
+  double body_height = 0;  // [m] from odometry; 0 (unknown) makes vision use its default
   uchile_msgs::localization_t belief{};
 
   platform::SensorReadings sensors;
   while (process.robot().Read(&sensors) == platform::RobotInterface::ReadStatus::kTick) {
     // Odometry is cumulative, so the newest listed message is all that is needed.
-    if (const auto* o = runtime.Input(odometry)) motion.odometry = {o->x, o->y, o->theta};
+    if (const auto* o = runtime.Input(odometry)) {
+      motion.odometry = {o->x, o->y, o->theta};
+      body_height = o->body_height;
+    }
     if (const auto* frame = sensors.camera) {
       percepts.utime = frame->utime;
       percepts.frame_index = frame->frame_index;
@@ -46,6 +117,14 @@ int PerceptualMain(int argc, char** argv) {
       percepts.head_nod = frame->head_nod;
       percepts.body_roll = frame->body_roll;
       percepts.body_pitch = frame->body_pitch;
+      CopyPlanes(*frame, &image);
+      vision.Update({&image,
+                     {{frame->head_tilt, frame->head_pan, frame->head_nod},
+                      frame->body_roll,
+                      frame->body_pitch,
+                      body_height}},
+                    &seen);
+      FillObjects(seen.objects, &percepts);
       runtime.Publish(process.channels().percepts, percepts);
 
       localizer.Update(motion, &estimate);

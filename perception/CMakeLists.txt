@@ -1,3 +1,16 @@
-# perception: image + camera pose -> percepts. Its modules (colour table, runs,
-# regions, objects, lines) arrive with the vision issue; until then the
-# perceptual process publishes percepts that carry the camera pose only.
+# perception: image + camera pose -> percepts (UChile1 2005 technical report §2):
+# colour table, run-length regions, rule-based objects, field-plane projections.
+# No LCM, ODE or OSMesa here; the tests that need rendered frames link UCHILSIM's
+# render libraries through tools/vision_frames.
+add_library(uchile_perception
+  camera_geometry.cc
+  colour_table.cc
+  object_detector.cc
+  region_extractor.cc
+  vision.cc)
+target_include_directories(uchile_perception PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uchile_perception PUBLIC uchile_common Eigen3::Eigen PRIVATE uchile_warnings)
+# The per-pixel loop runs on every frame; -O3 as for the camera model.
+set_source_files_properties(region_extractor.cc PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+
+add_subdirectory(test)

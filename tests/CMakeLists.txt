@@ -22,3 +22,4 @@ if(TARGET uchile-match)
 endif()
 
 add_subdirectory(benchmark)
+add_subdirectory(vision)

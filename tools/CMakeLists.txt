@@ -22,3 +22,4 @@ add_test(NAME mesh_generator.committed_meshes_match_the_generator
 set_tests_properties(mesh_generator.committed_meshes_match_the_generator PROPERTIES
   LABELS "tools;unit" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 add_subdirectory(walk_tuner)
+add_subdirectory(vision_frames)

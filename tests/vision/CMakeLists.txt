@@ -1,0 +1,12 @@
+# Vision scored on UCHILSIM frames against ground truth (issue 5), and its benchmark.
+uchile_add_test(vision_scoring_test
+  SOURCES vision_scoring_test.cc ../../uchilsim/render/test/lsan_suppressions.cc
+  LABELS vision integration
+  LIBS uchile_vision_frames
+  TIMEOUT 600)
+
+uchile_add_benchmark(vision_benchmark
+  SOURCES vision_benchmark.cc
+  LABELS vision
+  LIBS uchile_vision_frames
+  SMOKE_ARGS --benchmark_min_time=0.05)

@@ -1,0 +1,156 @@
+// vision_benchmark: the cost of the perception step on 208x160 UCHILSIM frames
+// (ERS-7, random poses of tools/vision_frames), clean (camera model off) and
+// noisy (config/defaults/camera_model.yaml), beside a bare colour look-up pass
+// over the same frames in the same run (issue 5):
+//   BM_LookupTablePass       the table lookup per pixel into the segmented image, nothing else
+//   BM_SegmentRunsRegions    segmentation + run-length encoding + labelling + regions
+//   BM_PerceptionStep        the whole Vision::Update: the above, objects and projections
+// At the end it prints the median ratio of the second to the first (goal <= 1.6)
+// and the median of the third (goal < 200 us). Run:
+//   build/default/bin/vision_benchmark --benchmark_repetitions=9
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+#include "perception/vision.h"
+#include "tools/vision_frames/vision_scene.h"
+
+namespace {
+
+using namespace uchile;
+
+constexpr int kFrames = 24;
+
+struct Fixture {
+  std::vector<tools::VisionSceneFrame> frames[2];  // clean, noisy
+  std::unique_ptr<RobotKinematics> kinematics;
+  std::unique_ptr<perception::Vision> vision;
+};
+
+Fixture& Frames() {
+  static Fixture* fixture = [] {
+    auto* f = new Fixture;
+    const std::filesystem::path root = UCHILE_SOURCE_ROOT;
+    for (int noisy = 0; noisy < 2; ++noisy) {
+      tools::VisionScene scene({root, "ERS-7", 4, noisy == 1});
+      std::mt19937_64 rng(31);  // the same poses clean and noisy
+      f->frames[noisy].resize(kFrames);
+      for (auto& frame : f->frames[noisy]) scene.RandomFrame(rng, &frame);
+      if (noisy == 1) {
+        const ConfigPath config(root / "config", "", "");
+        const auto params = LoadParams<perception::Vision::Params>(config, "vision", nullptr);
+        f->kinematics = std::make_unique<RobotKinematics>(scene.kinematics());
+        f->vision = std::make_unique<perception::Vision>(
+            params, perception::ColourTable::Load(root / "config" / params.colour_table),
+            LoadParams<perception::ObjectDetector::Params>(config, "object_detector", nullptr),
+            scene.model().camera, *f->kinematics);
+      }
+    }
+    return f;
+  }();
+  return *fixture;
+}
+
+void BM_LookupTablePass(benchmark::State& state) {
+  Fixture& f = Frames();
+  const auto& frames = f.frames[state.range(0)];
+  perception::RegionExtractor::Output out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    perception::RegionExtractor::Segment(frames[i].image, f.vision->table(), &out);
+    benchmark::DoNotOptimize(out.segmented.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) % frames.size();
+  }
+}
+
+void BM_SegmentRunsRegions(benchmark::State& state) {
+  Fixture& f = Frames();
+  const auto& frames = f.frames[state.range(0)];
+  perception::RegionExtractor extractor;
+  perception::RegionExtractor::Output out;
+  std::size_t i = 0;
+  std::size_t runs = 0, regions = 0;
+  for (auto _ : state) {
+    extractor.Update(frames[i].image, f.vision->table(), &out);
+    benchmark::DoNotOptimize(out.regions.data());
+    benchmark::ClobberMemory();
+    runs += out.runs.size();
+    regions += out.regions.size();
+    i = (i + 1) % frames.size();
+  }
+  state.counters["runs"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kAvgIterations);
+  state.counters["regions"] =
+      benchmark::Counter(static_cast<double>(regions), benchmark::Counter::kAvgIterations);
+}
+
+void BM_PerceptionStep(benchmark::State& state) {
+  Fixture& f = Frames();
+  const auto& frames = f.frames[state.range(0)];
+  perception::Vision::Output out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    f.vision->Update({&frames[i].image, frames[i].pose}, &out);
+    benchmark::DoNotOptimize(out.objects.num_objects);
+    benchmark::ClobberMemory();
+    i = (i + 1) % frames.size();
+  }
+}
+
+BENCHMARK(BM_LookupTablePass)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SegmentRunsRegions)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PerceptionStep)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// Keeps the median (or the only) real time of every benchmark for the summary.
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const std::string name = run.run_name.str();
+      if (run.run_type == Run::RT_Aggregate) {
+        if (run.aggregate_name == "median") median_[name] = run.GetAdjustedRealTime();
+      } else if (!median_.count(name) || !has_aggregate_.count(name)) {
+        median_[name] = run.GetAdjustedRealTime();
+      }
+      if (run.run_type == Run::RT_Aggregate) has_aggregate_[name] = true;
+    }
+  }
+  void Summary() const {
+    for (const char* noise : {"0", "1"}) {
+      const std::string suffix = std::string("/noisy:") + noise;
+      const auto lut = median_.find("BM_LookupTablePass" + suffix);
+      const auto seg = median_.find("BM_SegmentRunsRegions" + suffix);
+      const auto step = median_.find("BM_PerceptionStep" + suffix);
+      if (lut == median_.end() || seg == median_.end() || step == median_.end()) continue;
+      std::printf(
+          "%s frames: bare LUT pass %.1f us, segmentation+runs+labelling+regions %.1f us "
+          "(%.2fx the bare pass, goal <= 1.6x), whole perception step %.1f us (goal < 200 us)\n",
+          noise[0] == '1' ? "noisy" : "clean", lut->second, seg->second, seg->second / lut->second,
+          step->second);
+    }
+  }
+
+ private:
+  std::map<std::string, double> median_;
+  std::map<std::string, bool> has_aggregate_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  Frames();  // render before timing
+  SummaryReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.Summary();
+  benchmark::Shutdown();
+  return 0;
+}

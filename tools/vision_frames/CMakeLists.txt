@@ -1,0 +1,12 @@
+# Rendered UCHILSIM frames with ground truth for vision: the colour-table
+# generator, the vision scoring test, the vision benchmark and picture.
+add_library(uchile_vision_frames vision_scene.cc)
+target_include_directories(uchile_vision_frames PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uchile_vision_frames
+  PUBLIC uchile_perception uchile_sim_render uchile_sim_field uchile_sim_model uchile_common
+  PRIVATE uchile_warnings)
+
+add_executable(colour-table-generator ../colour_table_generator/main.cc)
+target_compile_definitions(colour-table-generator PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
+target_link_libraries(colour-table-generator PRIVATE uchile_vision_frames uchile_warnings)
+set_target_properties(colour-table-generator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
