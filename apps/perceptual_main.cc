@@ -33,6 +33,20 @@ static_assert(static_cast<int>(perception::ObjectKind::kBall) ==
                   uchile_msgs::object_percept_t::KIND_ROBOT_BLUE,
               "perception::ObjectKind follows object_percept_t's KIND_ constants");
 
+// The colour table named by vision.yaml: relative to the --config folder, or,
+// when that folder has no such file, to the project's config/ (where the
+// shipped tables live), as a module without a parameter file keeps its defaults.
+std::filesystem::path ColourTableFile(const apps::ProcessContext& process,
+                                      const std::string& name) {
+  const std::filesystem::path shipped = std::filesystem::path(apps::ProjectRoot()) / "config";
+  if (std::filesystem::path(name).is_absolute()) return name;
+  if (!process.options().config_dir.empty()) {
+    const auto file = std::filesystem::path(process.options().config_dir) / name;
+    if (std::filesystem::exists(file)) return file;
+  }
+  return shipped / name;
+}
+
 // The frame's row vectors into contiguous planes (the frame passed CheckCameraFrame:
 // its size is the model's, every row `width` long).
 void CopyPlanes(const uchile_msgs::camera_frame_t& frame, perception::YuvImage* image) {
@@ -82,16 +96,13 @@ int PerceptualMain(int argc, char** argv) {
 
   localization::OdometryLocalizer localizer(process.Load<localization::OdometryLocalizer::Params>("odometry_localizer"));
   const auto vision_params = process.Load<perception::Vision::Params>("vision");
-  const std::filesystem::path config_dir = process.options().config_dir.empty()
-                                               ? std::filesystem::path(apps::ProjectRoot()) / "config"
-                                               : std::filesystem::path(process.options().config_dir);
+  const std::filesystem::path table_file = ColourTableFile(process, vision_params.colour_table);
   const RobotKinematics kinematics = RobotKinematics::Load(process.model());
-  perception::Vision vision(vision_params,
-                            perception::ColourTable::Load(config_dir / vision_params.colour_table),
+  perception::Vision vision(vision_params, perception::ColourTable::Load(table_file),
                             process.Load<perception::ObjectDetector::Params>("object_detector"),
                             process.model().camera, kinematics);
   process.LogParameterOrigins();
-  process.Log("colour table " + (config_dir / vision_params.colour_table).string());
+  process.Log("colour table " + table_file.string());
 
   localization::OdometryLocalizer::Inputs motion{};
   localization::OdometryLocalizer::Output estimate{};

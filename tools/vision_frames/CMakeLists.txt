@@ -10,3 +10,8 @@ add_executable(colour-table-generator ../colour_table_generator/main.cc)
 target_compile_definitions(colour-table-generator PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
 target_link_libraries(colour-table-generator PRIVATE uchile_vision_frames uchile_warnings)
 set_target_properties(colour-table-generator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_executable(vision-picture vision_picture_main.cc)
+target_compile_definitions(vision-picture PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
+target_link_libraries(vision-picture PRIVATE uchile_vision_frames uchile_warnings)
+set_target_properties(vision-picture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
