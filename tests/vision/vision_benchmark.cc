@@ -5,11 +5,16 @@
 //   BM_LookupTablePass       the table lookup per pixel into the segmented image, nothing else
 //   BM_SegmentRunsRegions    segmentation + run-length encoding + labelling + regions
 //   BM_PerceptionStep        the whole Vision::Update: the above, objects and projections
-// At the end it prints the median ratio of the second to the first (goal <= 1.6)
-// and the median of the third (goal < 200 us). Run:
+//   BM_InterleavedRatio      the first two alternated frame by frame (robust to other load):
+//                            medians of each and of the per-frame ratio
+// At the end it prints the ratios (goal <= 1.6) and the median of the whole
+// step (goal < 200 us). Run:
 //   build/default/bin/vision_benchmark --benchmark_repetitions=9
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -103,6 +108,50 @@ void BM_PerceptionStep(benchmark::State& state) {
   }
 }
 
+// The two passes alternated frame by frame, so that other jobs on the machine
+// slow both alike: medians of each and of the per-frame ratio, as counters.
+void BM_InterleavedRatio(benchmark::State& state) {
+  Fixture& f = Frames();
+  const auto& frames = f.frames[state.range(0)];
+  perception::RegionExtractor extractor;
+  perception::RegionExtractor::Output bare, full;
+  std::vector<double> lut_us, pipeline_us, ratio;
+  lut_us.reserve(1 << 20);
+  pipeline_us.reserve(1 << 20);
+  ratio.reserve(1 << 20);
+  std::size_t i = 0;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    perception::RegionExtractor::Segment(frames[i].image, f.vision->table(), &bare);
+    benchmark::DoNotOptimize(bare.segmented.data());
+    benchmark::ClobberMemory();
+    const auto t1 = Clock::now();
+    extractor.Update(frames[i].image, f.vision->table(), &full);
+    benchmark::DoNotOptimize(full.regions.data());
+    benchmark::ClobberMemory();
+    const auto t2 = Clock::now();
+    const double a = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    const double b = std::chrono::duration<double, std::micro>(t2 - t1).count();
+    state.SetIterationTime((a + b) * 1e-6);
+    if (lut_us.size() < lut_us.capacity()) {
+      lut_us.push_back(a);
+      pipeline_us.push_back(b);
+      ratio.push_back(b / a);
+    }
+    i = (i + 1) % frames.size();
+  }
+  auto median = [](std::vector<double>& v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  state.counters["lut_us"] = median(lut_us);
+  state.counters["pipeline_us"] = median(pipeline_us);
+  state.counters["ratio"] = median(ratio);
+}
+
+BENCHMARK(BM_InterleavedRatio)->ArgName("noisy")->Arg(0)->Arg(1)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LookupTablePass)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SegmentRunsRegions)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PerceptionStep)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
@@ -113,13 +162,22 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
-      const std::string name = run.run_name.str();
+      std::string name = run.run_name.str();
+      if (const auto at = name.find("/manual_time"); at != std::string::npos) name.erase(at, 12);
       if (run.run_type == Run::RT_Aggregate) {
         if (run.aggregate_name == "median") median_[name] = run.GetAdjustedRealTime();
       } else if (!median_.count(name) || !has_aggregate_.count(name)) {
         median_[name] = run.GetAdjustedRealTime();
       }
       if (run.run_type == Run::RT_Aggregate) has_aggregate_[name] = true;
+      if (name.rfind("BM_InterleavedRatio", 0) == 0 &&
+          (run.run_type != Run::RT_Aggregate || run.aggregate_name == "median")) {
+        const auto counter = [&](const char* key) {
+          const auto it = run.counters.find(key);
+          return it == run.counters.end() ? 0.0 : static_cast<double>(it->second);
+        };
+        interleaved_[name] = {counter("lut_us"), counter("pipeline_us"), counter("ratio")};
+      }
     }
   }
   void Summary() const {
@@ -128,6 +186,12 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       const auto lut = median_.find("BM_LookupTablePass" + suffix);
       const auto seg = median_.find("BM_SegmentRunsRegions" + suffix);
       const auto step = median_.find("BM_PerceptionStep" + suffix);
+      if (const auto it = interleaved_.find("BM_InterleavedRatio" + suffix); it != interleaved_.end()) {
+        std::printf(
+            "%s frames, interleaved frame by frame: bare LUT pass %.1f us, "
+            "segmentation+runs+labelling+regions %.1f us, median ratio %.2fx (goal <= 1.6x)\n",
+            noise[0] == '1' ? "noisy" : "clean", it->second[0], it->second[1], it->second[2]);
+      }
       if (lut == median_.end() || seg == median_.end() || step == median_.end()) continue;
       std::printf(
           "%s frames: bare LUT pass %.1f us, segmentation+runs+labelling+regions %.1f us "
@@ -140,6 +204,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
  private:
   std::map<std::string, double> median_;
   std::map<std::string, bool> has_aggregate_;
+  std::map<std::string, std::array<double, 3>> interleaved_;
 };
 
 }  // namespace
