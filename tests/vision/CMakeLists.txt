@@ -10,3 +10,8 @@ uchile_add_benchmark(vision_benchmark
   LABELS vision
   LIBS uchile_vision_frames
   SMOKE_ARGS --benchmark_min_time=0.05)
+
+# Percepts of a recorded log replayed through the perceptual process, against the
+# stored expectation (regenerate: see the script's docstring).
+uchile_add_process_test(regression.vision_replay replay_regression_test.py
+  LABELS vision regression TIMEOUT 120)

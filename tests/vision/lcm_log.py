@@ -1,0 +1,40 @@
+"""Reading and writing LCM log files with the standard library only (the event
+format of lcm-logger: sync word 0xEDA1DA01, event number, timestamp [us],
+channel length, data length, channel, data; all big-endian)."""
+import struct
+
+SYNC = 0xEDA1DA01
+HEADER = struct.Struct(">IqqII")
+
+
+def read_events(path):
+    """Yields (event number, timestamp, channel, data) of every event."""
+    with open(path, "rb") as f:
+        blob = f.read()
+    at = 0
+    while at + HEADER.size <= len(blob):
+        sync, number, timestamp, channel_len, data_len = HEADER.unpack_from(blob, at)
+        if sync != SYNC:
+            raise ValueError(f"{path}: bad sync word at byte {at}")
+        at += HEADER.size
+        channel = blob[at:at + channel_len].decode()
+        at += channel_len
+        data = blob[at:at + data_len]
+        at += data_len
+        yield number, timestamp, channel, data
+
+
+def write_events(path, events):
+    """Writes (timestamp, channel, data) events, numbered from 0."""
+    with open(path, "wb") as f:
+        for number, (timestamp, channel, data) in enumerate(events):
+            name = channel.encode()
+            f.write(HEADER.pack(SYNC, number, timestamp, len(name), len(data)))
+            f.write(name)
+            f.write(data)
+
+
+def percept_object_counts(data):
+    """num_objects of an encoded vision_percepts_t (after the 8-byte fingerprint:
+    utime, frame_index, five floats, then int16 num_objects)."""
+    return struct.unpack_from(">h", data, 8 + 8 + 8 + 5 * 4)[0]
