@@ -79,8 +79,19 @@ void FillObjects(const perception::ObjectDetector::Output& found,
     m.image_right_px = static_cast<std::int16_t>(o.right);
     m.image_bottom_px = static_cast<std::int16_t>(o.bottom);
   }
-  percepts->num_line_points = 0;
-  percepts->line_points.clear();
+}
+
+void FillLines(const perception::LineDetector::Output& found,
+               uchile_msgs::vision_percepts_t* percepts) {
+  percepts->line_points.resize(found.num_points);  // capacity reserved: no allocation
+  percepts->num_line_points = static_cast<std::int16_t>(found.num_points);
+  for (int i = 0; i < found.num_points; ++i) {
+    const perception::LinePoint& p = found.points[i];
+    uchile_msgs::line_point_t& m = percepts->line_points[i];
+    m.line_class = static_cast<std::int8_t>(p.line_class);
+    m.alpha = static_cast<float>(p.alpha);
+    m.beta = static_cast<float>(p.beta);
+  }
 }
 
 int PerceptualMain(int argc, char** argv) {
@@ -100,7 +111,8 @@ int PerceptualMain(int argc, char** argv) {
   const RobotKinematics kinematics = RobotKinematics::Load(process.model());
   perception::Vision vision(vision_params, perception::ColourTable::Load(table_file),
                             process.Load<perception::ObjectDetector::Params>("object_detector"),
-                            process.model().camera, kinematics);
+                            process.model().camera, kinematics,
+                            process.Load<perception::LineDetector::Params>("line_detector"));
   process.LogParameterOrigins();
   process.Log("colour table " + table_file.string());
 
@@ -108,6 +120,7 @@ int PerceptualMain(int argc, char** argv) {
   localization::OdometryLocalizer::Output estimate{};
   uchile_msgs::vision_percepts_t percepts{};
   percepts.objects.reserve(perception::ObjectDetector::kMaxObjects);
+  percepts.line_points.reserve(perception::LineDetector::kMaxCandidates);
   perception::YuvImage image;
   perception::Vision::Output seen;
   double body_height = 0;  // [m] from odometry; 0 (unknown) makes vision use its default
@@ -136,6 +149,7 @@ int PerceptualMain(int argc, char** argv) {
                       body_height}},
                     &seen);
       FillObjects(seen.objects, &percepts);
+      FillLines(seen.lines, &percepts);
       runtime.Publish(process.channels().percepts, percepts);
 
       localizer.Update(motion, &estimate);

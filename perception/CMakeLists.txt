@@ -5,6 +5,7 @@
 add_library(uchile_perception
   camera_geometry.cc
   colour_table.cc
+  line_detector.cc
   object_detector.cc
   region_extractor.cc
   vision.cc)

@@ -3,8 +3,13 @@
 namespace uchile::perception {
 
 Vision::Vision(const Params& params, ColourTable table, const ObjectDetector::Params& objects,
-               const CameraSpec& camera, const RobotKinematics& kinematics)
-    : params_(params), table_(std::move(table)), objects_(objects), camera_(camera, kinematics) {}
+               const CameraSpec& camera, const RobotKinematics& kinematics,
+               const LineDetector::Params& lines)
+    : params_(params),
+      table_(std::move(table)),
+      objects_(objects),
+      lines_(lines),
+      camera_(camera, kinematics) {}
 
 void Vision::Update(const Inputs& in, Output* out) {
   CameraPoseInputs pose = in.pose;
@@ -12,6 +17,7 @@ void Vision::Update(const Inputs& in, Output* out) {
   camera_.SetPose(pose);
   regions_.Update(*in.image, table_, &out->regions);
   objects_.Update(out->regions, camera_, &out->objects);
+  lines_.Update(*in.image, out->regions.segmented.data(), camera_, &out->lines);
 }
 
 void ReadParams(ParamReader& reader, Vision::Params* params) {

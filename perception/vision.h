@@ -1,14 +1,16 @@
 #pragma once
 // Vision: the perception step of one camera frame (UChile1 2005 technical
 // report §2), in this fixed order: segmentation, run-length encoding,
-// labelling and regions (RegionExtractor, §2.1-2.4), then objects with their
-// distances and azimuths (ObjectDetector, §2.5.1 and §2.6).
+// labelling and regions (RegionExtractor, §2.1-2.4), objects with their
+// distances and azimuths (ObjectDetector, §2.5.1 and §2.6), then line points
+// by visual sonar (LineDetector, §2.5.2).
 //
 // Requires (Inputs): the YUV image and the camera pose at exposure (head
 // angles, body roll and pitch from the frame; body height from odometry, or
 // Params::default_body_height when odometry does not know it, i.e. reports 0).
 // Provides (Output): the segmented image, runs and regions, and the objects.
-// Parameters: config/defaults/vision.yaml (this struct) and object_detector.yaml.
+// Parameters: config/defaults/vision.yaml (this struct), object_detector.yaml
+// and line_detector.yaml.
 // Allocation: none per frame once the output has held one frame of this size
 // (test VisionAllocation).
 
@@ -18,6 +20,7 @@
 #include "common/config.h"
 #include "perception/camera_geometry.h"
 #include "perception/colour_table.h"
+#include "perception/line_detector.h"
 #include "perception/object_detector.h"
 #include "perception/region_extractor.h"
 
@@ -39,10 +42,12 @@ class Vision {
   struct Output {
     RegionExtractor::Output regions;
     ObjectDetector::Output objects;
+    LineDetector::Output lines;
   };
 
   Vision(const Params& params, ColourTable table, const ObjectDetector::Params& objects,
-         const CameraSpec& camera, const RobotKinematics& kinematics);
+         const CameraSpec& camera, const RobotKinematics& kinematics,
+         const LineDetector::Params& lines = LineDetector::Params{});
 
   void Update(const Inputs& inputs, Output* output);
 
@@ -54,6 +59,7 @@ class Vision {
   ColourTable table_;
   RegionExtractor regions_;
   ObjectDetector objects_;
+  LineDetector lines_;
   CameraGeometry camera_;
 };
 

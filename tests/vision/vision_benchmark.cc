@@ -5,8 +5,8 @@
 //   BM_LookupTablePass       the table lookup per pixel into the segmented image, nothing else
 //   BM_SegmentRunsRegions    segmentation + run-length encoding + labelling + regions
 //   BM_PerceptionStep        the whole Vision::Update: the above, objects and projections
-//   BM_InterleavedRatio      the first two alternated frame by frame (robust to other load):
-//                            medians of each and of the per-frame ratio
+//   BM_InterleavedRatio      the three alternated frame by frame (robust to other load):
+//                            medians of each and of the per-frame ratio of the first two
 // At the end it prints the ratios (goal <= 1.6) and the median of the whole
 // step (goal < 200 us). Run:
 //   build/default/bin/vision_benchmark --benchmark_repetitions=9
@@ -54,7 +54,8 @@ Fixture& Frames() {
         f->vision = std::make_unique<perception::Vision>(
             params, perception::ColourTable::Load(root / "config" / params.colour_table),
             LoadParams<perception::ObjectDetector::Params>(config, "object_detector", nullptr),
-            scene.model().camera, *f->kinematics);
+            scene.model().camera, *f->kinematics,
+            LoadParams<perception::LineDetector::Params>(config, "line_detector", nullptr));
       }
     }
     return f;
@@ -115,7 +116,9 @@ void BM_InterleavedRatio(benchmark::State& state) {
   const auto& frames = f.frames[state.range(0)];
   perception::RegionExtractor extractor;
   perception::RegionExtractor::Output bare, full;
-  std::vector<double> lut_us, pipeline_us, ratio;
+  perception::Vision::Output step;
+  std::vector<double> lut_us, pipeline_us, ratio, step_us;
+  step_us.reserve(1 << 20);
   lut_us.reserve(1 << 20);
   pipeline_us.reserve(1 << 20);
   ratio.reserve(1 << 20);
@@ -131,10 +134,16 @@ void BM_InterleavedRatio(benchmark::State& state) {
     benchmark::DoNotOptimize(full.regions.data());
     benchmark::ClobberMemory();
     const auto t2 = Clock::now();
+    f.vision->Update({&frames[i].image, frames[i].pose}, &step);
+    benchmark::DoNotOptimize(step.objects.num_objects);
+    benchmark::ClobberMemory();
+    const auto t3 = Clock::now();
     const double a = std::chrono::duration<double, std::micro>(t1 - t0).count();
     const double b = std::chrono::duration<double, std::micro>(t2 - t1).count();
-    state.SetIterationTime((a + b) * 1e-6);
+    const double c = std::chrono::duration<double, std::micro>(t3 - t2).count();
+    state.SetIterationTime((a + b + c) * 1e-6);
     if (lut_us.size() < lut_us.capacity()) {
+      step_us.push_back(c);
       lut_us.push_back(a);
       pipeline_us.push_back(b);
       ratio.push_back(b / a);
@@ -149,6 +158,7 @@ void BM_InterleavedRatio(benchmark::State& state) {
   state.counters["lut_us"] = median(lut_us);
   state.counters["pipeline_us"] = median(pipeline_us);
   state.counters["ratio"] = median(ratio);
+  state.counters["step_us"] = median(step_us);
 }
 
 BENCHMARK(BM_InterleavedRatio)->ArgName("noisy")->Arg(0)->Arg(1)->UseManualTime()->Unit(benchmark::kMicrosecond);
@@ -176,7 +186,8 @@ class SummaryReporter : public benchmark::ConsoleReporter {
           const auto it = run.counters.find(key);
           return it == run.counters.end() ? 0.0 : static_cast<double>(it->second);
         };
-        interleaved_[name] = {counter("lut_us"), counter("pipeline_us"), counter("ratio")};
+        interleaved_[name] = {counter("lut_us"), counter("pipeline_us"), counter("ratio"),
+                              counter("step_us")};
       }
     }
   }
@@ -189,8 +200,10 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       if (const auto it = interleaved_.find("BM_InterleavedRatio" + suffix); it != interleaved_.end()) {
         std::printf(
             "%s frames, interleaved frame by frame: bare LUT pass %.1f us, "
-            "segmentation+runs+labelling+regions %.1f us, median ratio %.2fx (goal <= 1.6x)\n",
-            noise[0] == '1' ? "noisy" : "clean", it->second[0], it->second[1], it->second[2]);
+            "segmentation+runs+labelling+regions %.1f us, median ratio %.2fx (goal <= 1.6x); "
+            "whole perception step %.1f us (goal < 200 us)\n",
+            noise[0] == '1' ? "noisy" : "clean", it->second[0], it->second[1], it->second[2],
+            it->second[3]);
       }
       if (lut == median_.end() || seg == median_.end() || step == median_.end()) continue;
       std::printf(
@@ -204,7 +217,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
  private:
   std::map<std::string, double> median_;
   std::map<std::string, bool> has_aggregate_;
-  std::map<std::string, std::array<double, 3>> interleaved_;
+  std::map<std::string, std::array<double, 4>> interleaved_;
 };
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +43,7 @@ struct Score {
   std::array<double, 9> sq_error{};  // per bucket, m^2
   std::array<double, 9> sum_error{};
   std::array<int, 9> count{};
+  int line_points = 0, line_points_near = 0;  // accepted, and within 5 cm of a true line
   std::array<double, 9> sq_error_all{};  // the same over every right detection
   std::array<int, 9> count_all{};
 
@@ -53,6 +55,8 @@ struct Score {
     std::printf("beacon identity %d/%d = %.1f%%\ngoals %d/%d = %.1f%%\n", beacons_right, beacons,
                 100.0 * beacons_right / std::max(beacons, 1), goals_found, goals_eligible,
                 100.0 * goals_found / std::max(goals_eligible, 1));
+    std::printf("line points within 5 cm of a true line %d/%d = %.1f%%\n", line_points_near,
+                line_points, 100.0 * line_points_near / std::max(line_points, 1));
     std::printf(
         "ball distance [m]: n, rms and mean error [cm] with distance_confidence >= 0.5; "
         "n, rms over all; Table 1 [cm]\n");
@@ -110,6 +114,43 @@ double GoalVisibleShare(const tools::VisionSceneFrame& frame,
   return static_cast<double>(inside) / total;
 }
 
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+// [m] from p_F to the nearest painted line (centre lines, as in uchilsim/model/field.cc).
+double FieldLineDistance(const Eigen::Vector2d& p, const sim::FieldSpec& f) {
+  const double hx = f.length / 2, hy = f.width / 2;
+  double d = std::abs(p.norm() - f.centre_circle_diameter / 2);
+  auto segment = [&](double x0, double y0, double x1, double y1) {
+    d = std::min(d, SegmentDistance(p, {x0, y0}, {x1, y1}));
+  };
+  segment(-hx, -hy, -hx, hy);
+  segment(hx, -hy, hx, hy);
+  segment(-hx, hy, hx, hy);
+  segment(-hx, -hy, hx, -hy);
+  segment(0, -hy, 0, hy);
+  for (const double side : {-1.0, 1.0}) {
+    const double x_front = side * (hx - f.penalty_area_depth), py = f.penalty_area_width / 2;
+    segment(x_front, -py, x_front, py);
+    segment(side * hx, py, x_front, py);
+    segment(side * hx, -py, x_front, -py);
+  }
+  // A line is line_width wide: a point on its paint is on the line.
+  return std::max(0.0, d - f.line_width / 2);
+}
+
+// [m] from p_F to the foot of a goal's walls, inside (side -1 yellow, +1 sky blue).
+double GoalFootDistance(const Eigen::Vector2d& p, const sim::FieldSpec& f, double side) {
+  const double x_mouth = side * f.length / 2, x_back = side * (f.length / 2 + f.goal_depth);
+  const double half = f.goal_width / 2;
+  return std::min({SegmentDistance(p, {x_back, -half}, {x_back, half}),
+                   SegmentDistance(p, {x_mouth, half}, {x_back, half}),
+                   SegmentDistance(p, {x_mouth, -half}, {x_back, -half})});
+}
+
 ObjectKind BeaconKind(const sim::Beacon& b) {
   const bool yellow = b.top == sim::ColorClass::kYellow || b.bottom == sim::ColorClass::kYellow;
   const bool pink_on_top = b.top == sim::ColorClass::kPink;
@@ -131,7 +172,8 @@ Score ScoreFrames(int num_frames, unsigned long seed) {
   perception::Vision vision(
       params, perception::ColourTable::Load(root / "config" / params.colour_table),
       LoadParams<perception::ObjectDetector::Params>(config, "object_detector", nullptr),
-      scene.model().camera, scene.kinematics());
+      scene.model().camera, scene.kinematics(),
+      LoadParams<perception::LineDetector::Params>(config, "line_detector", nullptr));
   perception::Vision::Output out;
   tools::VisionSceneFrame frame;
   std::mt19937_64 rng(seed);
@@ -193,6 +235,16 @@ Score ScoreFrames(int num_frames, unsigned long seed) {
         }
       }
     }
+    for (int i = 0; i < out.lines.num_points; ++i) {
+      const perception::LinePoint& p = out.lines.points[i];
+      const Eigen::Vector2d p_F = (frame.X_FR * p.p_R).head<2>();
+      const double d = p.line_class == perception::LineClass::kField
+                           ? FieldLineDistance(p_F, scene.field())
+                           : GoalFootDistance(p_F, scene.field(),
+                                              p.line_class == perception::LineClass::kYellowGoal ? -1 : 1);
+      ++s.line_points;
+      s.line_points_near += d <= 0.05;
+    }
     for (int g = 0; g < 2; ++g) {
       if (GoalVisibleShare(frame, vision.camera(), scene.field(), g == 0 ? -1 : 1) >= 0.25) {
         ++s.goals_eligible;
@@ -213,6 +265,7 @@ void ExpectFigures(const Score& s, double recall, double false_rate, double beac
   EXPECT_LE(s.false_balls, false_rate * s.frames);
   EXPECT_GE(s.beacons_right, beacon * s.beacons);
   EXPECT_GE(s.goals_found, goal * s.goals_eligible);
+  EXPECT_GE(s.line_points_near, 0.9 * s.line_points);
   for (int b = 0; b < 9; ++b) {
     if (s.count[b] < 3) continue;  // too few samples in this bucket to say anything
     EXPECT_LE(100 * s.Rms(b), table_factor * kTable1BallCm[b]) << "bucket " << 0.5 * (b + 1) << " m";

@@ -4,7 +4,8 @@
 // colours, background black); bottom left the regions (bounding boxes and
 // centres of mass over the segmented image); bottom right the recognised
 // objects over the frame: the ball's fitted circle, beacons magenta, goals
-// white, robots in their team colour. Run from the repository root:
+// white, robots in their team colour, and the accepted line points (field
+// lines bright green, goal feet yellow or blue). Run from the repository root:
 //   build/default/bin/vision-picture --out docs/images/vision_sample.png
 #include <cmath>
 #include <iostream>
@@ -108,7 +109,8 @@ int Run(int argc, char** argv) {
   perception::Vision vision(
       params, perception::ColourTable::Load(root / "config" / params.colour_table),
       LoadParams<perception::ObjectDetector::Params>(config, "object_detector", nullptr),
-      scene.model().camera, scene.kinematics());
+      scene.model().camera, scene.kinematics(),
+      LoadParams<perception::LineDetector::Params>(config, "line_detector", nullptr));
   perception::Vision::Output seen;
   vision.Update({&frame.image, frame.pose}, &seen);
 
@@ -139,6 +141,18 @@ int Run(int argc, char** argv) {
     if (o.kind == K::kRobotBlue) c = {60, 90, 255};
     Box(&objects, o.left, o.top, o.right, o.bottom, c);
   }
+  for (int i = 0; i < seen.lines.num_points; ++i) {
+    const perception::LinePoint& p = seen.lines.points[i];
+    const Colour c = p.line_class == perception::LineClass::kField ? Colour{0, 255, 0}
+                     : p.line_class == perception::LineClass::kYellowGoal ? Colour{255, 255, 0}
+                                                                           : Colour{0, 160, 255};
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        Put(&objects, static_cast<int>(p.u * kScale) + dx, static_cast<int>(p.v * kScale) + dy, c);
+      }
+    }
+  }
+  std::cout << seen.lines.num_points << " line points\n";
   sim::RgbImage sheet;
   const int gap = 6;
   sheet.Resize(2 * original.width + gap, 2 * original.height + gap);
