@@ -3,6 +3,7 @@
 # No LCM, ODE or OSMesa here; the tests that need rendered frames link UCHILSIM's
 # render libraries through tools/vision_frames.
 add_library(uchile_perception
+  ball_tracker.cc
   camera_geometry.cc
   colour_table.cc
   line_detector.cc

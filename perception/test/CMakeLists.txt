@@ -1,5 +1,5 @@
 uchile_add_test(perception_unit_test
-  SOURCES colour_table_test.cc region_extractor_test.cc camera_geometry_test.cc
+  SOURCES colour_table_test.cc region_extractor_test.cc camera_geometry_test.cc ball_tracker_test.cc
   LABELS vision unit
   LIBS uchile_perception)
 
