@@ -22,15 +22,15 @@ namespace {
 using namespace uchile;
 
 static_assert(static_cast<int>(perception::ObjectKind::kBall) ==
-                  uchile_msgs::object_percept_t::KIND_BALL &&
-              static_cast<int>(perception::ObjectKind::kBeaconPinkOverYellow) ==
-                  uchile_msgs::object_percept_t::KIND_BEACON_PINK_OVER_YELLOW &&
-              static_cast<int>(perception::ObjectKind::kBeaconSkyblueOverPink) ==
-                  uchile_msgs::object_percept_t::KIND_BEACON_SKYBLUE_OVER_PINK &&
-              static_cast<int>(perception::ObjectKind::kGoalSkyblue) ==
-                  uchile_msgs::object_percept_t::KIND_GOAL_SKYBLUE &&
-              static_cast<int>(perception::ObjectKind::kRobotBlue) ==
-                  uchile_msgs::object_percept_t::KIND_ROBOT_BLUE,
+                      uchile_msgs::object_percept_t::KIND_BALL &&
+                  static_cast<int>(perception::ObjectKind::kBeaconPinkOverYellow) ==
+                      uchile_msgs::object_percept_t::KIND_BEACON_PINK_OVER_YELLOW &&
+                  static_cast<int>(perception::ObjectKind::kBeaconSkyblueOverPink) ==
+                      uchile_msgs::object_percept_t::KIND_BEACON_SKYBLUE_OVER_PINK &&
+                  static_cast<int>(perception::ObjectKind::kGoalSkyblue) ==
+                      uchile_msgs::object_percept_t::KIND_GOAL_SKYBLUE &&
+                  static_cast<int>(perception::ObjectKind::kRobotBlue) ==
+                      uchile_msgs::object_percept_t::KIND_ROBOT_BLUE,
               "perception::ObjectKind follows object_percept_t's KIND_ constants");
 
 // The colour table named by vision.yaml: relative to the --config folder, or,
@@ -96,16 +96,18 @@ void FillLines(const perception::LineDetector::Output& found,
 
 int PerceptualMain(int argc, char** argv) {
   apps::ProcessContext process(
-      apps::ParseProcessOptions(argc, argv, "perceptual",
-                                "perceptual: the vision and localization process of one robot. "
-                                "It serves the ticks that\ncarry a camera frame, on the robot's LCM "
-                                "channels or from a recorded log (--replay)."),
+      apps::ParseProcessOptions(
+          argc, argv, "perceptual",
+          "perceptual: the vision and localization process of one robot. "
+          "It serves the ticks that\ncarry a camera frame, on the robot's LCM "
+          "channels or from a recorded log (--replay)."),
       "perceptual", /*read_camera=*/true, /*read_joint_state=*/false);
   auto& runtime = process.runtime();
   auto& odometry = process.bus().Subscribe<uchile_msgs::odometry_t>(process.channels().odometry, 8,
                                                                     platform::CheckOdometry);
 
-  localization::OdometryLocalizer localizer(process.Load<localization::OdometryLocalizer::Params>("odometry_localizer"));
+  localization::OdometryLocalizer localizer(
+      process.Load<localization::OdometryLocalizer::Params>("odometry_localizer"));
   const auto vision_params = process.Load<perception::Vision::Params>("vision");
   const std::filesystem::path table_file = ColourTableFile(process, vision_params.colour_table);
   const RobotKinematics kinematics = RobotKinematics::Load(process.model());

@@ -66,7 +66,8 @@ void BallTracker::Update(const Inputs& in, Output* out) {
     const Candidate& z = in.candidates[best];
     Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
     H(0, 0) = H(1, 1) = 1;
-    const Eigen::Matrix2d S = H * P_ * H.transpose() + Eigen::Matrix2d::Identity() * (z.sigma * z.sigma);
+    const Eigen::Matrix2d S =
+        H * P_ * H.transpose() + Eigen::Matrix2d::Identity() * (z.sigma * z.sigma);
     const Eigen::Matrix<double, 4, 2> K = P_ * H.transpose() * S.inverse();
     x_ += K * (z.p_R - H * x_);
     P_ = (Eigen::Matrix4d::Identity() - K * H) * P_;

@@ -29,24 +29,25 @@ namespace uchile::perception {
 class BallTracker {
  public:
   struct Params {
-    double acceleration_noise = 1.0;    ///< [m^2/s^3] white-acceleration spectral density (rolling, not kicks)
-    double initial_speed_sigma = 2.0;   ///< [m/s] of a new track
-    double gate_chi2 = 13.8;            ///< chi-square, 2 dof, 99.9 %
-    int max_coast_frames = 10;          ///< frames without a detection before the track is lost
+    double acceleration_noise =
+        1.0;  ///< [m^2/s^3] white-acceleration spectral density (rolling, not kicks)
+    double initial_speed_sigma = 2.0;  ///< [m/s] of a new track
+    double gate_chi2 = 13.8;           ///< chi-square, 2 dof, 99.9 %
+    int max_coast_frames = 10;         ///< frames without a detection before the track is lost
   };
   struct Candidate {
     Eigen::Vector2d p_R = Eigen::Vector2d::Zero();  ///< [m] on the field plane
     double sigma = 0.05;                            ///< [m] position error, each axis
   };
   struct Inputs {
-    double dt = 0;                 ///< [s] since the previous Update
+    double dt = 0;                                        ///< [s] since the previous Update
     double robot_dx = 0, robot_dy = 0, robot_dtheta = 0;  ///< [m, m, rad] odometry over dt
     std::span<const Candidate> candidates;
   };
   struct Output {
     bool tracked = false;
-    bool detected = false;      ///< a candidate was accepted this frame
-    int frames_coasted = 0;     ///< frames since the last accepted candidate
+    bool detected = false;                          ///< a candidate was accepted this frame
+    int frames_coasted = 0;                         ///< frames since the last accepted candidate
     Eigen::Vector2d p_R = Eigen::Vector2d::Zero();  ///< [m]
     Eigen::Vector2d v_R = Eigen::Vector2d::Zero();  ///< [m/s]
     Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();

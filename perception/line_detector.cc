@@ -118,7 +118,8 @@ void LineDetector::Update(const YuvImage& image, const std::uint8_t* segmented,
           static_cast<int>(params_.max_width_factor * expected_px + params_.width_slack_px);
       for (int j = i + 1; j + 1 < n && j <= i + max_width; ++j) {
         const int e = y_[j] - y_[j - 1];
-        if (e > -params_.min_peak_y || e > y_[j + 1] - y_[j] || e >= y_[j - 1] - y_[j - 2]) continue;
+        if (e > -params_.min_peak_y || e > y_[j + 1] - y_[j] || e >= y_[j - 1] - y_[j - 2])
+          continue;
         // A negative peak between j-1 and j: white inside, green beyond.
         const int mid = (i + j - 1) / 2;
         if (class_[mid] != kWhite) break;

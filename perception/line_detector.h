@@ -36,9 +36,9 @@ enum class LineClass : std::int8_t { kField = 0, kYellowGoal = 1, kSkyblueGoal =
 
 struct LinePoint {
   LineClass line_class = LineClass::kField;
-  double u = 0, v = 0;     ///< [px] image position (continuous, pixel centre at +0.5)
-  double alpha = 0;        ///< [rad] about +z of R, positive left
-  double beta = 0;         ///< [rad] below the horizontal plane of R, positive down
+  double u = 0, v = 0;  ///< [px] image position (continuous, pixel centre at +0.5)
+  double alpha = 0;     ///< [rad] about +z of R, positive left
+  double beta = 0;      ///< [rad] below the horizontal plane of R, positive down
   Eigen::Vector3d p_R = Eigen::Vector3d::Zero();  ///< [m] on the field plane (z = 0) in R
   double gradient_angle = 0;  ///< [rad] image direction of the Y gradient, 0..pi
   int votes = 0;
@@ -50,16 +50,16 @@ class LineDetector {
   static constexpr int kMaxScanSamples = 512;
 
   struct Params {
-    int scan_spacing_px = 4;         ///< [px] between scan lines
-    int min_peak_y = 18;             ///< Y levels between neighbouring samples for a peak
-    double line_width = 0.025;       ///< [m] field_2005.yaml line_width
-    double max_width_factor = 2.0;   ///< times the expected image width
-    double width_slack_px = 2.5;     ///< [px] added to the expected width
-    int goal_run_px = 2;             ///< goal-colour samples after the transition
-    double vote_angle = 0.35;        ///< [rad] about 20 deg
-    double vote_distance_px = 3.0;   ///< [px]
-    int min_votes = 4;               ///< "more than three votes"
-    double horizon_margin = 0.02;    ///< ray z (in R, unnormalised) below which the scan stops
+    int scan_spacing_px = 4;        ///< [px] between scan lines
+    int min_peak_y = 18;            ///< Y levels between neighbouring samples for a peak
+    double line_width = 0.025;      ///< [m] field_2005.yaml line_width
+    double max_width_factor = 2.0;  ///< times the expected image width
+    double width_slack_px = 2.5;    ///< [px] added to the expected width
+    int goal_run_px = 2;            ///< goal-colour samples after the transition
+    double vote_angle = 0.35;       ///< [rad] about 20 deg
+    double vote_distance_px = 3.0;  ///< [px]
+    int min_votes = 4;              ///< "more than three votes"
+    double horizon_margin = 0.02;   ///< ray z (in R, unnormalised) below which the scan stops
   };
   struct Output {
     int num_points = 0;

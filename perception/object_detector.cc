@@ -89,8 +89,6 @@ bool ObjectDetector::FitBall(const RegionExtractor::Output& in, const Region& re
     const Eigen::Vector3d s = A.ldlt().solve(b);
     const double u = -0.5 * s.x(), v = -0.5 * s.y();
     const double r2 = u * u + v * v - s.z();
-    const double box = std::max(region.width(), region.height());
-    // A fit far larger than the region (a nearly straight cut edge) is not trusted.
     // Not trusted: a fit far larger than the region (a nearly straight cut
     // edge), or one too small to hold the visible pixels (a sliver at the border).
     if (std::isfinite(r2) && r2 > 0.25 && std::sqrt(r2) < 2.0 * box + 2 &&
@@ -182,9 +180,8 @@ void ObjectDetector::Update(const RegionExtractor::Output& in, const CameraGeome
     ball->detection_confidence = Clamp01(r.density / 0.785) *
                                  Clamp01(static_cast<double>(r.mass) / (4.0 * bp.min_mass_px)) *
                                  (fitted ? 1.0 : 0.7);
-    ball->azimuth_confidence =
-        ball->wholly_in_image || fitted ? params_.azimuth_confidence_whole
-                                        : params_.azimuth_confidence_cut;
+    ball->azimuth_confidence = ball->wholly_in_image || fitted ? params_.azimuth_confidence_whole
+                                                               : params_.azimuth_confidence_cut;
   }
 
   // Beacons: pink paired with the yellow or cyan region next to it along "up".
@@ -211,8 +208,8 @@ void ObjectDetector::Update(const RegionExtractor::Output& in, const CameraGeome
       const Region& band = in.regions[g];
       if (band.colour != ColourClass::kYellow && band.colour != ColourClass::kCyan) continue;
       if (band.mass < cp.min_band_mass_px) continue;
-      const double ratio = static_cast<double>(std::max(pink.mass, band.mass)) /
-                           std::min(pink.mass, band.mass);
+      const double ratio =
+          static_cast<double>(std::max(pink.mass, band.mass)) / std::min(pink.mass, band.mass);
       if (ratio > cp.max_mass_ratio) continue;
       const auto pa = extent(pink, across), ba = extent(band, across);
       const double overlap = std::min(pa[1], ba[1]) - std::max(pa[0], ba[0]);
@@ -240,7 +237,8 @@ void ObjectDetector::Update(const RegionExtractor::Output& in, const CameraGeome
                           : (best_pink_on_top ? ObjectKind::kBeaconPinkOverSkyblue
                                               : ObjectKind::kBeaconSkyblueOverPink);
     goal_colour_used[yellow ? 0 : 1] = true;
-    if (num_beacon_goal_regions < kMaxObjects) beacon_goal_regions[num_beacon_goal_regions++] = best;
+    if (num_beacon_goal_regions < kMaxObjects)
+      beacon_goal_regions[num_beacon_goal_regions++] = best;
     beacon->region = p;
     Region both = pink;
     both.left = std::min(pink.left, band.left);
@@ -257,10 +255,10 @@ void ObjectDetector::Update(const RegionExtractor::Output& in, const CameraGeome
     Eigen::Vector3d p_R = camera.X_RC().translation() + range * camera.RayR(u, v);
     p_R.z() = cp.centre_height;
     SetPosition(p_R, range * 1.0 / std::max(span_px, 1.0), beacon);
-    beacon->detection_confidence = Clamp01(best_score) * Clamp01(std::min(pink.mass, band.mass) /
-                                                                 (4.0 * cp.min_band_mass_px));
-    beacon->azimuth_confidence = beacon->wholly_in_image ? params_.azimuth_confidence_whole
-                                                         : params_.azimuth_confidence_cut;
+    beacon->detection_confidence =
+        Clamp01(best_score) * Clamp01(std::min(pink.mass, band.mass) / (4.0 * cp.min_band_mass_px));
+    beacon->azimuth_confidence =
+        beacon->wholly_in_image ? params_.azimuth_confidence_whole : params_.azimuth_confidence_cut;
   }
   (void)goal_colour_used;
 
@@ -281,7 +279,8 @@ void ObjectDetector::Update(const RegionExtractor::Output& in, const CameraGeome
     const Region& r = in.regions[best];
     ObjectPercept* goal = emit();
     if (goal == nullptr) break;
-    goal->kind = colour == ColourClass::kYellow ? ObjectKind::kGoalYellow : ObjectKind::kGoalSkyblue;
+    goal->kind =
+        colour == ColourClass::kYellow ? ObjectKind::kGoalYellow : ObjectKind::kGoalSkyblue;
     goal->region = best;
     SetBox(r, width, height, goal);
     const double u = r.centre_x + 0.5, v = r.bottom + 1.0;
@@ -294,8 +293,8 @@ void ObjectDetector::Update(const RegionExtractor::Output& in, const CameraGeome
     goal->detection_confidence =
         Clamp01(static_cast<double>(r.mass) / (4.0 * params_.goal.min_mass_px)) *
         Clamp01(0.5 + r.density);
-    goal->azimuth_confidence = goal->wholly_in_image ? params_.azimuth_confidence_whole
-                                                     : params_.azimuth_confidence_cut;
+    goal->azimuth_confidence =
+        goal->wholly_in_image ? params_.azimuth_confidence_whole : params_.azimuth_confidence_cut;
   }
 
   // Robots: red and blue jackets.
@@ -350,7 +349,8 @@ void ReadParams(ParamReader& reader, ObjectDetector::Params* p) {
   reader.Read("azimuth_confidence_whole", &p->azimuth_confidence_whole);
   reader.Read("azimuth_confidence_cut", &p->azimuth_confidence_cut);
   if (p->ball.radius <= 0) throw ConfigError(reader.Where("ball.radius") + ": must be > 0");
-  if (p->ball.min_mass_px < 1) throw ConfigError(reader.Where("ball.min_mass_px") + ": must be >= 1");
+  if (p->ball.min_mass_px < 1)
+    throw ConfigError(reader.Where("ball.min_mass_px") + ": must be >= 1");
   if (p->beacon.band_height <= 0) {
     throw ConfigError(reader.Where("beacon.band_height") + ": must be > 0");
   }

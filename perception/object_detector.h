@@ -52,8 +52,8 @@ enum class ObjectKind : std::int8_t {
 
 struct ObjectPercept {
   ObjectKind kind = ObjectKind::kBall;
-  double distance = 0;  ///< [m] on the field plane from R's origin
-  double azimuth = 0;   ///< [rad] about +z of R, positive left
+  double distance = 0;                            ///< [m] on the field plane from R's origin
+  double azimuth = 0;                             ///< [rad] about +z of R, positive left
   Eigen::Vector3d p_R = Eigen::Vector3d::Zero();  ///< [m] the point measured, in R
   double distance_confidence = 0, azimuth_confidence = 0, detection_confidence = 0;  ///< 0..1
   bool wholly_in_image = true;
@@ -69,10 +69,10 @@ class ObjectDetector {
 
   struct Params {
     struct Ball {
-      int min_mass_px = 5;          ///< [px]
-      double min_density = 0.3;     ///< mass / bbox area
-      double radius = 0.042;        ///< [m] (models/field/field_2005.yaml ball.radius)
-      int min_fit_points = 6;       ///< boundary points for the circle fit, else the bbox
+      int min_mass_px = 5;           ///< [px]
+      double min_density = 0.3;      ///< mass / bbox area
+      double radius = 0.042;         ///< [m] (models/field/field_2005.yaml ball.radius)
+      int min_fit_points = 6;        ///< boundary points for the circle fit, else the bbox
       double radius_sigma_px = 0.5;  ///< [px] radius error of the fit, for the blend
       double centre_sigma_px = 0.7;  ///< [px] centre error, for the blend
       double radius_bias_px = 0.0;   ///< [px] added to the fitted radius (segmentation bias)
@@ -82,14 +82,14 @@ class ObjectDetector {
       double min_overlap = 0.4;       ///< along the horizon, of the narrower band
       double max_gap_fraction = 0.6;  ///< gap along "up", of the taller band
       double max_mass_ratio = 4.0;
-      double band_height = 0.10;      ///< [m] each colour band
-      double centre_height = 0.30;    ///< [m] between the two bands, above the ground
+      double band_height = 0.10;    ///< [m] each colour band
+      double centre_height = 0.30;  ///< [m] between the two bands, above the ground
     } beacon;
     struct Goal {
       int min_mass_px = 25;  ///< [px]
     } goal;
     struct Robot {
-      int min_mass_px = 20;        ///< [px]
+      int min_mass_px = 20;  ///< [px]
       int max_per_colour = 4;
       double bottom_height = 0.08;  ///< [m] lowest jacket point above the ground
     } robot;

@@ -12,7 +12,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 
 struct Ers7 {
-  RobotModel model = RobotModel::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models", "ERS-7");
+  RobotModel model =
+      RobotModel::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models", "ERS-7");
   RobotKinematics kinematics = RobotKinematics::Load(model);
 };
 
@@ -20,7 +21,8 @@ TEST(CameraGeometry, PlaneIntersectionInvertsProjection) {
   Ers7 ers7;
   CameraGeometry camera(ers7.model.camera, ers7.kinematics);
   camera.SetPose({{-20 * kDeg, 30 * kDeg, 10 * kDeg}, 2 * kDeg, -3 * kDeg, 0.11});
-  for (const Eigen::Vector3d p_R : {Eigen::Vector3d(0.8, 0.5, 0.0), Eigen::Vector3d(0.4, 0.3, 0.042)}) {
+  for (const Eigen::Vector3d& p_R :
+       {Eigen::Vector3d(0.8, 0.5, 0.0), Eigen::Vector3d(0.4, 0.3, 0.042)}) {
     const auto pixel = camera.Project(p_R);
     ASSERT_TRUE(pixel);
     const auto back = camera.IntersectPlane(pixel->x(), pixel->y(), p_R.z());

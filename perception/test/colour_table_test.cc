@@ -80,9 +80,8 @@ TEST(ColourTable, RefusesBadFilesNamingTheLineAndField) {
 }
 
 TEST(ColourTable, ShippedTableLoads) {
-  const ColourTable table =
-      ColourTable::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) /
-                        "config/vision/colour_table_uchilsim.txt");
+  const ColourTable table = ColourTable::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) /
+                                              "config/vision/colour_table_uchilsim.txt");
   int orange = 0;
   for (int c = 0; c < ColourTable::kNumCells; ++c) {
     orange += table.Cell(c) == static_cast<std::uint8_t>(ColourClass::kOrange);

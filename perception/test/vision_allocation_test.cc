@@ -42,7 +42,8 @@ TEST(VisionAllocation, UpdateAllocatesNothingAfterTheFirstFrame) {
   image.Resize(model.camera.width_px, model.camera.height_px);
   auto paint = [&](int x0, int y0, int x1, int y1, ColourClass c) {
     for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) image.y[image.Index(x, y)] = static_cast<std::uint8_t>(4 * static_cast<int>(c));
+      for (int x = x0; x <= x1; ++x)
+        image.y[image.Index(x, y)] = static_cast<std::uint8_t>(4 * static_cast<int>(c));
     }
   };
   paint(0, 0, 207, 159, ColourClass::kGreen);

@@ -91,7 +91,8 @@ void BM_SegmentRunsRegions(benchmark::State& state) {
     regions += out.regions.size();
     i = (i + 1) % frames.size();
   }
-  state.counters["runs"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kAvgIterations);
+  state.counters["runs"] =
+      benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kAvgIterations);
   state.counters["regions"] =
       benchmark::Counter(static_cast<double>(regions), benchmark::Counter::kAvgIterations);
 }
@@ -161,7 +162,12 @@ void BM_InterleavedRatio(benchmark::State& state) {
   state.counters["step_us"] = median(step_us);
 }
 
-BENCHMARK(BM_InterleavedRatio)->ArgName("noisy")->Arg(0)->Arg(1)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InterleavedRatio)
+    ->ArgName("noisy")
+    ->Arg(0)
+    ->Arg(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LookupTablePass)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SegmentRunsRegions)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PerceptionStep)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
@@ -197,7 +203,8 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       const auto lut = median_.find("BM_LookupTablePass" + suffix);
       const auto seg = median_.find("BM_SegmentRunsRegions" + suffix);
       const auto step = median_.find("BM_PerceptionStep" + suffix);
-      if (const auto it = interleaved_.find("BM_InterleavedRatio" + suffix); it != interleaved_.end()) {
+      if (const auto it = interleaved_.find("BM_InterleavedRatio" + suffix);
+          it != interleaved_.end()) {
         std::printf(
             "%s frames, interleaved frame by frame: bare LUT pass %.1f us, "
             "segmentation+runs+labelling+regions %.1f us, median ratio %.2fx (goal <= 1.6x); "

@@ -15,8 +15,8 @@
 //                    confidence >= 0.5; slivers cut by the border get less and are printed apart.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,7 +44,7 @@ struct Score {
   std::array<double, 9> sum_error{};
   std::array<int, 9> count{};
   int line_points = 0, line_points_near = 0;  // accepted, and within 5 cm of a true line
-  std::array<double, 9> sq_error_all{};  // the same over every right detection
+  std::array<double, 9> sq_error_all{};       // the same over every right detection
   std::array<int, 9> count_all{};
 
   double Rms(int b) const { return count[b] ? std::sqrt(sq_error[b] / count[b]) : 0; }
@@ -69,10 +69,10 @@ struct Score {
   }
 };
 
-bool BoxHolds(const sim::ClassImage& classes, const ObjectPercept& o, int grow,
-              sim::ColorClass c) {
+bool BoxHolds(const sim::ClassImage& classes, const ObjectPercept& o, int grow, sim::ColorClass c) {
   for (int y = std::max(0, o.top - grow); y <= std::min(classes.height - 1, o.bottom + grow); ++y) {
-    for (int x = std::max(0, o.left - grow); x <= std::min(classes.width - 1, o.right + grow); ++x) {
+    for (int x = std::max(0, o.left - grow); x <= std::min(classes.width - 1, o.right + grow);
+         ++x) {
       if (classes.At(x, y) == c) return true;
     }
   }
@@ -114,7 +114,8 @@ double GoalVisibleShare(const tools::VisionSceneFrame& frame,
   return static_cast<double>(inside) / total;
 }
 
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (a + t * ab - p).norm();
@@ -154,9 +155,10 @@ double GoalFootDistance(const Eigen::Vector2d& p, const sim::FieldSpec& f, doubl
 ObjectKind BeaconKind(const sim::Beacon& b) {
   const bool yellow = b.top == sim::ColorClass::kYellow || b.bottom == sim::ColorClass::kYellow;
   const bool pink_on_top = b.top == sim::ColorClass::kPink;
-  return yellow ? (pink_on_top ? ObjectKind::kBeaconPinkOverYellow : ObjectKind::kBeaconYellowOverPink)
-                : (pink_on_top ? ObjectKind::kBeaconPinkOverSkyblue
-                               : ObjectKind::kBeaconSkyblueOverPink);
+  return yellow
+             ? (pink_on_top ? ObjectKind::kBeaconPinkOverYellow : ObjectKind::kBeaconYellowOverPink)
+             : (pink_on_top ? ObjectKind::kBeaconPinkOverSkyblue
+                            : ObjectKind::kBeaconSkyblueOverPink);
 }
 
 bool IsBeacon(ObjectKind k) {
@@ -220,11 +222,13 @@ Score ScoreFrames(int num_frames, unsigned long seed) {
       const int bucket = static_cast<int>(std::lround(truth / 0.5)) - 1;
       if (bucket >= 0 && bucket < 9) {
         const double e = ball->distance - truth;
-        if (std::getenv("UCHILE_VISION_SCORING_VERBOSE") != nullptr && std::abs(e) > 0.01) {  // NOLINT
-          std::printf("frame %d: ball at %.3f m seen at %.3f m (confidence %.2f), %d px, box %d..%d x "
-                      "%d..%d, r %.1f px\n",
-                      f, truth, ball->distance, ball->distance_confidence, ball_pixels, ball->left, ball->right, ball->top,
-                      ball->bottom, ball->circle_radius);
+        if (std::getenv("UCHILE_VISION_SCORING_VERBOSE") != nullptr &&
+            std::abs(e) > 0.01) {  // NOLINT
+          std::printf(
+              "frame %d: ball at %.3f m seen at %.3f m (confidence %.2f), %d px, box %d..%d x "
+              "%d..%d, r %.1f px\n",
+              f, truth, ball->distance, ball->distance_confidence, ball_pixels, ball->left,
+              ball->right, ball->top, ball->bottom, ball->circle_radius);
         }
         s.sq_error_all[bucket] += e * e;
         ++s.count_all[bucket];
@@ -238,10 +242,11 @@ Score ScoreFrames(int num_frames, unsigned long seed) {
     for (int i = 0; i < out.lines.num_points; ++i) {
       const perception::LinePoint& p = out.lines.points[i];
       const Eigen::Vector2d p_F = (frame.X_FR * p.p_R).head<2>();
-      const double d = p.line_class == perception::LineClass::kField
-                           ? FieldLineDistance(p_F, scene.field())
-                           : GoalFootDistance(p_F, scene.field(),
-                                              p.line_class == perception::LineClass::kYellowGoal ? -1 : 1);
+      const double d =
+          p.line_class == perception::LineClass::kField
+              ? FieldLineDistance(p_F, scene.field())
+              : GoalFootDistance(p_F, scene.field(),
+                                 p.line_class == perception::LineClass::kYellowGoal ? -1 : 1);
       ++s.line_points;
       s.line_points_near += d <= 0.05;
     }
@@ -268,7 +273,8 @@ void ExpectFigures(const Score& s, double recall, double false_rate, double beac
   EXPECT_GE(s.line_points_near, 0.9 * s.line_points);
   for (int b = 0; b < 9; ++b) {
     if (s.count[b] < 3) continue;  // too few samples in this bucket to say anything
-    EXPECT_LE(100 * s.Rms(b), table_factor * kTable1BallCm[b]) << "bucket " << 0.5 * (b + 1) << " m";
+    EXPECT_LE(100 * s.Rms(b), table_factor * kTable1BallCm[b])
+        << "bucket " << 0.5 * (b + 1) << " m";
   }
 }
 

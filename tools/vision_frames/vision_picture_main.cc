@@ -143,9 +143,9 @@ int Run(int argc, char** argv) {
   }
   for (int i = 0; i < seen.lines.num_points; ++i) {
     const perception::LinePoint& p = seen.lines.points[i];
-    const Colour c = p.line_class == perception::LineClass::kField ? Colour{0, 255, 0}
+    const Colour c = p.line_class == perception::LineClass::kField        ? Colour{0, 255, 0}
                      : p.line_class == perception::LineClass::kYellowGoal ? Colour{255, 255, 0}
-                                                                           : Colour{0, 160, 255};
+                                                                          : Colour{0, 160, 255};
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         Put(&objects, static_cast<int>(p.u * kScale) + dx, static_cast<int>(p.v * kScale) + dy, c);

@@ -45,7 +45,8 @@ std::vector<Eigen::Isometry3d> LinkPoses(const sim::Description& robot,
                                          const Eigen::Isometry3d& X_FB,
                                          const JointArray<double>& q) {
   std::vector<Eigen::Isometry3d> X_FL;
-  for (const sim::Link& link : robot.links) X_FL.push_back(X_FB * sim::LinkPose(robot, link.name, q));
+  for (const sim::Link& link : robot.links)
+    X_FL.push_back(X_FB * sim::LinkPose(robot, link.name, q));
   return X_FL;
 }
 
@@ -100,7 +101,8 @@ VisionScene::~VisionScene() = default;
 void VisionScene::PlaceOthers(const std::vector<Eigen::Vector3d>& x_y_yaw) {
   for (std::size_t i = 0; i < others_.size(); ++i) {
     // Robots without a place are parked far outside the field, out of every view.
-    const Eigen::Vector3d p = i < x_y_yaw.size() ? x_y_yaw[i] : Eigen::Vector3d(50 + 5.0 * i, 50, 0);
+    const Eigen::Vector3d p =
+        i < x_y_yaw.size() ? x_y_yaw[i] : Eigen::Vector3d(50 + 5.0 * i, 50, 0);
     Eigen::Isometry3d X_FB = GroundPose(p.x(), p.y(), p.z());
     X_FB.translation().z() = standing_height_;
     renderer_->SetLinkPoses(others_[i], LinkPoses(robot_description_, X_FB, posture_));
