@@ -1,0 +1,17 @@
+# Vision scored on UCHILSIM frames against ground truth (issue 5), and its benchmark.
+uchile_add_test(vision_scoring_test
+  SOURCES vision_scoring_test.cc ../../uchilsim/render/test/lsan_suppressions.cc
+  LABELS vision integration
+  LIBS uchile_vision_frames
+  TIMEOUT 600)
+
+uchile_add_benchmark(vision_benchmark
+  SOURCES vision_benchmark.cc
+  LABELS vision
+  LIBS uchile_vision_frames
+  SMOKE_ARGS --benchmark_min_time=0.05)
+
+# Percepts of a recorded log replayed through the perceptual process, against the
+# stored expectation (regenerate: see the script's docstring).
+uchile_add_process_test(regression.vision_replay replay_regression_test.py
+  LABELS vision regression TIMEOUT 120)
