@@ -102,7 +102,7 @@ void VisionScene::PlaceOthers(const std::vector<Eigen::Vector3d>& x_y_yaw) {
   for (std::size_t i = 0; i < others_.size(); ++i) {
     // Robots without a place are parked far outside the field, out of every view.
     const Eigen::Vector3d p =
-        i < x_y_yaw.size() ? x_y_yaw[i] : Eigen::Vector3d(50 + 5.0 * i, 50, 0);
+        i < x_y_yaw.size() ? x_y_yaw[i] : Eigen::Vector3d(50 + 5.0 * static_cast<double>(i), 50, 0);
     Eigen::Isometry3d X_FB = GroundPose(p.x(), p.y(), p.z());
     X_FB.translation().z() = standing_height_;
     renderer_->SetLinkPoses(others_[i], LinkPoses(robot_description_, X_FB, posture_));
