@@ -4,27 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "common/testing/allocation_counter.h"
 #include "common/testing/assertions.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <new>
 #include <numbers>
 #include <string>
-
-// Counts allocations so Next() can be shown not to allocate.
-namespace {
-int g_allocations = 0;
-}  // namespace
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace uchile::motion {
 namespace {
@@ -270,9 +258,9 @@ TEST_F(ItineraryFiles, PlayerStartsFromThePresentReferenceAndDoesNotAllocate) {
   player.Start(&it, &interpolator);
   MotionJoints q{};
   Displacement odometry;
-  const int before = g_allocations;
+  const long before = uchile::testing::AllocationCount();
   for (int frame = 0; frame < 20; ++frame) player.Next(&interpolator, &q, &odometry);
-  EXPECT_EQ(g_allocations, before);
+  EXPECT_EQ(uchile::testing::AllocationCount(), before);
   EXPECT_NEAR(q[Index(Joint::kHeadPan)], 30 * kDeg, 1e-12);
   // Pan held at -40 through the first keyframe (it is driven, and 0 there):
   // checked by restarting and stepping one frame.

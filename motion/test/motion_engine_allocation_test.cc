@@ -2,34 +2,10 @@
 // turning, scanning with the head, counted by replacing the global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
+#include "common/testing/allocation_counter.h"
 #include "motion/motion_engine.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-void* Allocate(std::size_t size) noexcept {
-  ++g_allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* AllocateOrThrow(std::size_t size) {
-  if (void* p = Allocate(size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return AllocateOrThrow(size); }
-void* operator new[](std::size_t size) { return AllocateOrThrow(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return Allocate(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return Allocate(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace uchile::motion {
 namespace {
@@ -44,7 +20,7 @@ TEST(MotionEngineAllocations, TheFrameLoopAllocatesNothing) {
   in.measured_position = &measured;
   MotionEngine::Output out;
   MotionRequest request;
-  const long before = g_allocations.load();
+  const long before = uchile::testing::AllocationCount();
   auto frames = [&](int n) {
     for (int i = 0; i < n; ++i) ASSERT_TRUE(engine.Update(request, in, &out));
   };
@@ -64,7 +40,7 @@ TEST(MotionEngineAllocations, TheFrameLoopAllocatesNothing) {
   request.body = MotionRequest::Body::kStand;
   request.dribble = true;
   frames(400);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(uchile::testing::AllocationCount() - before, 0);
 }
 
 }  // namespace

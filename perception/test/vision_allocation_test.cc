@@ -4,23 +4,10 @@
 // classes; an orange disc, a pink-over-yellow beacon, a cyan block).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
+#include "common/testing/allocation_counter.h"
 #include "perception/vision.h"
-
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace uchile::perception {
 namespace {
@@ -61,9 +48,9 @@ TEST(VisionAllocation, UpdateAllocatesNothingAfterTheFirstFrame) {
   const Vision::Inputs inputs{&image, {{-0.3, 0.1, 0.0}, 0.0, 0.0, 0.14}};
   vision.Update(inputs, &out);  // sizes the buffers
   ASSERT_GE(out.objects.num_objects, 3);
-  const long before = allocations.load();
+  const long before = uchile::testing::AllocationCount();
   for (int i = 0; i < 20; ++i) vision.Update(inputs, &out);
-  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_EQ(uchile::testing::AllocationCount() - before, 0);
 }
 
 }  // namespace

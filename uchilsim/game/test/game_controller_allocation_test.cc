@@ -6,23 +6,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <new>
 
+#include "common/testing/allocation_counter.h"
 #include "uchilsim/game/game_controller.h"
-
-namespace {
-bool counting = false;
-long allocations = 0;
-}  // namespace
-
-// Counting replacements of the global allocation functions (this test binary only).
-void* operator new(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace uchile::sim {
 namespace {
@@ -46,7 +32,7 @@ TEST(GameControllerAllocation, AWholeMatchMakesNoHeapAllocationOnceTheOutputIsRe
   }
   in.p_F_ball = {0, 0, field.ball_radius};
   int events = 0;
-  counting = true;
+  const long before = uchile::testing::AllocationCount();
   for (int k = 0; k < 20000 && controller.state().phase != Phase::kFinished; ++k) {
     in.utime = k * 8000LL;
     const double t = k * 0.008;
@@ -66,8 +52,7 @@ TEST(GameControllerAllocation, AWholeMatchMakesNoHeapAllocationOnceTheOutputIsRe
       }
     }
   }
-  counting = false;
-  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(uchile::testing::AllocationCount() - before, 0);
   EXPECT_EQ(controller.state().phase, Phase::kFinished);
   EXPECT_GT(events, 20);
 }

@@ -4,45 +4,16 @@
 // allocates with malloc, which this does not see).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 #include <numbers>
 #include <random>
 
+#include "common/testing/allocation_counter.h"
 #include "uchilsim/model/field.h"
 #include "uchilsim/model/load_urdf.h"
 #include "uchilsim/render/camera_model.h"
 #include "uchilsim/render/renderer.h"
 #include "uchilsim/render/yuv.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// Every plain form of new and delete goes through malloc and free, so that
-// memory allocated by one form and freed by another (as LLVM does) matches.
-namespace {
-void* Allocate(std::size_t size) noexcept {
-  ++g_allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* AllocateOrThrow(std::size_t size) {
-  if (void* p = Allocate(size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return AllocateOrThrow(size); }
-void* operator new[](std::size_t size) { return AllocateOrThrow(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return Allocate(size); }
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return Allocate(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace uchile::sim {
 namespace {
@@ -86,10 +57,10 @@ TEST(RenderAllocations, ARobotCameraFrameAllocatesNothingOnceWarm) {
     RgbToYuvPlanar(rgb, &frame);
   };
   for (int i = 0; i < 5; ++i) step(i);  // warm up: sizes, shader variants
-  const long before = g_allocations.load();
+  const long before = uchile::testing::AllocationCount();
   ASSERT_GT(before, 0);  // the counter sees the set-up
   for (int i = 5; i < 50; ++i) step(i);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(uchile::testing::AllocationCount() - before, 0);
 }
 
 }  // namespace
