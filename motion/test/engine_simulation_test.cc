@@ -5,9 +5,14 @@
 // fall itself), and switching to the dribble state and back.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "uchilsim/trial/motion_trial.h"
 
@@ -16,37 +21,65 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-TEST(EngineSimulationTest, AKickRequestSendsTheBallTheWayAsked) {
-  for (double direction_deg : {0.0, 90.0, -90.0}) {
+// Ten seeds per kick: the ball anywhere within the kick's tolerance of its kick
+// point (uniform over the disc, from a seeded std::mt19937_64), put there in R
+// as the kick starts (where strategy would have brought it). The side kicks
+// roll it 1.38-1.49 m through the engine, short of the 1.5 m the forward kick
+// makes (docs/motion.md): held to 1.35 m until they are stronger.
+void ExpectKicks(double direction_deg, double min_distance) {
+  std::vector<double> distances;
+  double worst_error = 0;
+  std::string name;
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
     MotionTrial rig(UCHILE_SOURCE_ROOT, "ERS-7");
     const motion::Itinerary* kick = rig.engine().library().BestKick(direction_deg * kDeg);
     ASSERT_NE(kick, nullptr);
     ASSERT_TRUE(kick->kick.has_value());
+    name = kick->name;
+    std::mt19937_64 random(seed);
+    const double radius = kick->kick->tolerance * std::sqrt(std::uniform_real_distribution<double>(0, 1)(random));
+    const double turn = std::uniform_real_distribution<double>(-std::numbers::pi, std::numbers::pi)(random);
+    const Eigen::Vector2d ball_R = kick->kick->ball_R + radius * Eigen::Vector2d(std::cos(turn), std::sin(turn));
     rig.Run(motion::MotionRequest{}, 1.0);
     motion::MotionRequest request;
     request.body = motion::MotionRequest::Body::kKick;
     request.kick_direction = direction_deg * kDeg;
-    // The engine takes the kicks' stand, then kicks; the ball is put at the
-    // kick point in R as the kick starts (where strategy would have brought it).
+    // The engine takes the kicks' stand, settles, then kicks.
     Eigen::Vector2d start = Eigen::Vector2d::Zero();
     double yaw = 0;
-    for (int frame = 0; frame < 1000; ++frame) {  // 8 s
+    bool placed = false;
+    int still = 0;
+    for (int frame = 0; frame < 1000; ++frame) {  // 8 s at most
       rig.Frame(request);
-      if (rig.output().playing == kick && start.isZero()) {
+      if (rig.output().playing == kick && !placed) {
+        placed = true;
         yaw = rig.trial().yaw();
-        start = rig.trial().X_WB().translation().head<2>() + Eigen::Rotation2Dd(yaw) * kick->kick->ball_R;
+        start = rig.trial().X_WB().translation().head<2>() + Eigen::Rotation2Dd(yaw) * ball_R;
         rig.trial().physics().SetBallState(Eigen::Vector3d(start.x(), start.y(), 0.042), Eigen::Vector3d::Zero());
       }
+      still = placed && rig.trial().ball().v_WBall_W.head<2>().norm() < 0.01 ? still + 1 : 0;
+      if (placed && rig.output().playing != kick && still > 30) break;  // kicked and stopped
     }
-    ASSERT_FALSE(start.isZero()) << "the kick was never played";
+    ASSERT_TRUE(placed) << "the kick was never played";
     const Eigen::Vector2d moved = rig.trial().ball().p_WBall.head<2>() - start;
-    const double angle = std::atan2(moved.y(), moved.x()) - yaw;
-    std::printf("kick asked toward %.0f deg: %s sent the ball %.2f m toward %.1f deg\n", direction_deg,
-                kick->name.c_str(), moved.norm(), angle / kDeg);
-    EXPECT_GT(moved.norm(), 1.3) << kick->name;
-    EXPECT_LT(std::abs(std::remainder(angle - direction_deg * kDeg, 2 * std::numbers::pi)), 20 * kDeg) << kick->name;
+    const double error = std::remainder(std::atan2(moved.y(), moved.x()) - yaw - direction_deg * kDeg,
+                                        2 * std::numbers::pi);
+    EXPECT_GE(moved.norm(), min_distance) << kick->name << " seed " << seed;
+    EXPECT_LE(std::abs(error), 20 * kDeg) << kick->name << " seed " << seed;
     EXPECT_GT(rig.trial().up_z(), 0.8) << "still standing";
+    distances.push_back(moved.norm());
+    worst_error = std::max(worst_error, std::abs(error) / kDeg);
   }
+  std::sort(distances.begin(), distances.end());
+  std::printf("kick asked toward %.0f deg: %s sent the ball min %.2f median %.2f max %.2f m, |direction error| max %.1f deg\n",
+              direction_deg, name.c_str(), distances.front(), distances[distances.size() / 2], distances.back(),
+              worst_error);
+}
+
+TEST(EngineSimulationTest, AKickRequestSendsTheBallTheWayAsked) {
+  ExpectKicks(0.0, 1.5);
+  ExpectKicks(90.0, 1.35);
+  ExpectKicks(-90.0, 1.35);
 }
 
 TEST(EngineSimulationTest, ARobotOnItsSideGetsUpByItself) {

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "motion/safe_posture.h"
+#include "uchilsim/trial/motion_trial.h"
 
 namespace uchile::sim {
 
@@ -56,7 +57,8 @@ void ItineraryRig::Command(Trial& trial, const motion::Itinerary& itinerary,
   trial.Command(FullPosture(q), p, i, d);
 }
 
-KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed, double timeout) {
+KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed, double timeout,
+                              const Eigen::Vector2d* ball_offset) {
   std::mt19937_64 random(seed);
   KickResult result;
   const double x = Uniform(random, -0.003, 0.003), y = Uniform(random, -0.003, 0.003);
@@ -65,7 +67,8 @@ KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed,
   const double radius = kick.kick->tolerance * std::sqrt(Uniform(random, 0, 1));
   const double angle = Uniform(random, -std::numbers::pi, std::numbers::pi);
   result.ball_start_R =
-      kick.kick->ball_R + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      kick.kick->ball_R +
+      (ball_offset ? *ball_offset : Eigen::Vector2d(radius * std::cos(angle), radius * std::sin(angle)));
 
   TrialSetup trial_setup;
   trial_setup.root = setup_.root;
@@ -75,13 +78,13 @@ KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed,
   trial_setup.x = x;
   trial_setup.y = y;
   trial_setup.yaw = yaw;
-  const Eigen::Rotation2Dd R_WR(yaw);
-  const Eigen::Vector2d p_WR(x, y);
+  Eigen::Rotation2Dd R_WR(yaw);
+  Eigen::Vector2d p_WR(x, y);
+  if (setup_.from_walk_stand) return EngineKick(kick, x, y, yaw, timeout, result);
   trial_setup.ball = p_WR + R_WR * result.ball_start_R;
   Trial trial(trial_setup);
 
-  // Settle in the stand (the ball is placed clear of the robot).
-  for (int frame = 0; frame < 30; ++frame) {
+  for (int frame = 0; frame < setup_.settle_frames; ++frame) {
     Command(trial, stand_, stand_.keyframes.back().q);
     trial.Frame();
   }
@@ -114,6 +117,48 @@ KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed,
   return result;
 }
 
+KickResult ItineraryRig::EngineKick(const motion::Itinerary& kick, double x, double y, double yaw,
+                                    double timeout, KickResult result) {
+  MotionTrial rig(setup_.root, setup_.model);
+  rig.setup().x = x;
+  rig.setup().y = y;
+  rig.setup().yaw = yaw;
+  rig.Run(motion::MotionRequest{}, 1.0);  // standing in the walk's stand
+  motion::MotionRequest request;
+  request.body = motion::MotionRequest::Body::kItinerary;
+  request.itinerary = &kick;  // a kick: the engine takes `stand`, settles, kicks
+  Eigen::Vector2d ball_start_W = Eigen::Vector2d::Zero();
+  Eigen::Rotation2Dd R_WR(0.0);
+  int kick_frame = -1, still_frames = 0, frame = 0;
+  const int max_frames = static_cast<int>((timeout + 3.0) / Trial::kFramePeriod);
+  for (; frame < max_frames; ++frame) {
+    rig.Frame(request);
+    Trial& trial = rig.trial();
+    if (kick_frame < 0) {
+      if (rig.output().playing != &kick) continue;
+      // R: the body's pose on the carpet as the kick starts; the ball at the kick point in it.
+      kick_frame = frame;
+      R_WR = Eigen::Rotation2Dd(trial.yaw());
+      ball_start_W = trial.X_WB().translation().head<2>() + R_WR * result.ball_start_R;
+      trial.physics().SetBallState(
+          Eigen::Vector3d(ball_start_W.x(), ball_start_W.y(), trial.ball().p_WBall.z()),
+          Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    }
+    if (observer) observer(trial);
+    const BallState ball = trial.ball();
+    still_frames = ball.v_WBall_W.head<2>().norm() < 0.01 ? still_frames + 1 : 0;
+    if (frame - kick_frame > kick.frames() && still_frames > 30) break;
+    if (frame - kick_frame > static_cast<int>(timeout / Trial::kFramePeriod)) break;
+  }
+  if (kick_frame < 0) return result;  // never played: distance 0
+  result.time = (frame - kick_frame) * Trial::kFramePeriod;
+  const Eigen::Vector2d moved_R =
+      R_WR.inverse() * (rig.trial().ball().p_WBall.head<2>() - ball_start_W);
+  result.distance = moved_R.norm();
+  result.direction = std::atan2(moved_R.y(), moved_R.x());
+  return result;
+}
+
 Eigen::Vector2d ItineraryRig::BallAfter(const motion::Itinerary& itinerary,
                                         const Eigen::Vector2d& ball_R, double tolerance,
                                         std::uint64_t seed, double seconds) {
@@ -135,7 +180,7 @@ Eigen::Vector2d ItineraryRig::BallAfter(const motion::Itinerary& itinerary,
   trial_setup.ball =
       p_WR + R_WR * (ball_R + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
   Trial trial(trial_setup);
-  for (int frame = 0; frame < 30; ++frame) {
+  for (int frame = 0; frame < setup_.settle_frames; ++frame) {
     Command(trial, stand_, stand_.keyframes.back().q);
     trial.Frame();
   }

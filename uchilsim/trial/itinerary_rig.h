@@ -9,8 +9,8 @@
 // the ball anywhere within the kick's tolerance of its kick point, a lying
 // robot's roll by up to 5 deg.
 //
-// Frames: W field (open carpet), R the robot at its start (x forward, y left,
-// origin on the carpet below the body centre).
+// Frames: W field (open carpet), R the robot as the kick starts (x forward, y
+// left, origin on the carpet below the body centre; RigSetup::from_walk_stand).
 
 #include <cstdint>
 #include <functional>
@@ -26,6 +26,20 @@ struct RigSetup {
   std::string model = "ERS-7";
   /// [N*m/rad, N*m/(rad*s), N*m*s/rad] gains for itineraries that give none.
   double p_gain = 8.0, i_gain = 0.0, d_gain = 0.02;
+  /// 8 ms frames the robot stands in the stand (with the ball placed) before a
+  /// kick or the dribble grab starts.
+  int settle_frames = 30;
+  /// Kicks are played through the motion engine (uchilsim/trial/motion_trial.h),
+  /// as a match plays them: the robot stands 1 s in the walk's stand, is asked
+  /// for the kick, takes the `stand` itinerary, settles (kick_settle_time) and
+  /// kicks; R is the body's pose on the carpet as the kick starts, where the
+  /// ball is put. false: the robot is put straight into the stand posture,
+  /// settles `settle_frames` with the ball at its kick point, and R is its
+  /// start pose (how the kicks were first tuned; the paws' friction anchors,
+  /// which keep the history of how the paws came to stand, then differ from
+  /// the engine's and the crouch carries the body about 20 mm less far forward
+  /// in the engine, so a kick tuned so misses there).
+  bool from_walk_stand = true;
 };
 
 struct KickResult {
@@ -52,7 +66,10 @@ class ItineraryRig {
 
   /// Stands the robot, puts the ball at the kick point (jittered), plays the
   /// kick, then holds its last keyframe until the ball stops (at most `timeout` s).
-  KickResult Kick(const motion::Itinerary& kick, std::uint64_t seed, double timeout = 8.0);
+  /// `ball_offset` [m, in R]: the ball at the kick point plus this instead of
+  /// the seed's draw in the tolerance (the robot's jitter is still the seed's).
+  KickResult Kick(const motion::Itinerary& kick, std::uint64_t seed, double timeout = 8.0,
+                  const Eigen::Vector2d* ball_offset = nullptr);
   /// Stands the robot with the ball at `ball_R` (jittered within `tolerance`),
   /// plays `itinerary` and holds its end for `seconds`; returns where the ball
   /// is then, in R at the start [m] (the dribble grab's check).
@@ -71,6 +88,9 @@ class ItineraryRig {
   JointArray<double> StandPosture() const;
   /// One frame's references `q` with the itinerary's gains (or the setup's).
   void Command(Trial& trial, const motion::Itinerary& itinerary, const motion::MotionJoints& q);
+
+  KickResult EngineKick(const motion::Itinerary& kick, double x, double y, double yaw,
+                        double timeout, KickResult result);
 
   RigSetup setup_;
   const motion::Itinerary& stand_;

@@ -3,7 +3,15 @@
 // stand). For designing and tuning config/motions/<model>/*.yaml; a parameter
 // sweep writes variants of a file and runs them all.
 //   itinerary-tuner [--root DIR] [--model ERS-7] [--seeds N] [--stand FILE] [--trace]
-//                   [--grab-x M] FILE...
+//                   [--grab-x M] [--spawned] [--settle N] [--grid MM] FILE...
+// Kicks are played through the motion engine (ItineraryRig, RigSetup::from_walk_stand:
+// the walk's stand, the library's `stand`, the settle, the kick), the ball put
+// at the kick point in R as the kick starts (jittered as the seed says);
+// --spawned starts the rig's kicks straight in the stand posture (R the start
+// pose) instead of from the walk's stand as the engine does; --settle N frames.
+// --grid MM puts the ball, seed after seed, on the 3 x 3 grid of offsets
+// {-MM, 0, +MM} mm forward and sideways of the kick point (9 runs per seed
+// count: --seeds 1 --grid 15 is nine runs).
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -40,6 +48,7 @@ int main(int argc, char** argv) {
   sim::RigSetup setup;
   int seeds = 10;
   bool trace = false;
+  double grid = -1;  // [mm] the ball on the 3 x 3 grid of offsets; < 0: the seed's draw
   double grab_x = 0;  // [m] ball start for a grab; 0: not a grab (dribble_grab: 0.165)
   std::string stand_file;
   std::vector<std::string> files;
@@ -53,6 +62,12 @@ int main(int argc, char** argv) {
       seeds = std::atoi(argv[++a]);
     } else if (arg == "--grab-x" && a + 1 < argc) {
       grab_x = std::atof(argv[++a]);
+    } else if (arg == "--settle" && a + 1 < argc) {
+      setup.settle_frames = std::atoi(argv[++a]);
+    } else if (arg == "--spawned") {
+      setup.from_walk_stand = false;
+    } else if (arg == "--grid" && a + 1 < argc) {
+      grid = std::atof(argv[++a]);
     } else if (arg == "--trace") {
       trace = true;
     } else if (arg == "--stand" && a + 1 < argc) {
@@ -91,6 +106,11 @@ int main(int argc, char** argv) {
             "    t %.3f body %.3f %.3f %.3f pitch %.0f roll %.0f up %.2f ball %.3f %.3f %.3f\n",
             trial.time(), p.x(), p.y(), p.z(), std::asin(-R(2, 0)) * 57.3,
             std::atan2(R(2, 1), R(2, 2)) * 57.3, trial.up_z(), ball.x(), ball.y(), ball.z());
+        std::printf("    joints");
+        for (std::size_t j = 0; j < kNumJoints; ++j) {
+          std::printf(" %.0f", trial.sensors().position.values[j] * kRadToDeg);
+        }
+        std::printf("\n");
       };
     }
     std::printf("stand height %.4f m\n", rig.stand_height());
@@ -98,9 +118,13 @@ int main(int argc, char** argv) {
       const motion::Itinerary itinerary = motion::LoadItinerary(file, model);
       std::printf("%s (%s, %d frames)\n", itinerary.name.c_str(), file.c_str(), itinerary.frames());
       std::vector<double> distances, errors, times;
-      for (int seed = 0; seed < seeds; ++seed) {
+      const int runs = grid >= 0 && itinerary.kick ? 9 * seeds : seeds;
+      for (int seed = 0; seed < runs; ++seed) {
         if (itinerary.kick) {
-          const sim::KickResult r = rig.Kick(itinerary, seed);
+          const Eigen::Vector2d offset(((seed % 9) / 3 - 1) * grid / 1000,
+                                       ((seed % 9) % 3 - 1) * grid / 1000);
+          const Eigen::Vector2d* placed = grid >= 0 ? &offset : nullptr;
+          const sim::KickResult r = rig.Kick(itinerary, seed, 8.0, placed);
           const double error =
               std::remainder(r.direction - itinerary.kick->direction, 2 * std::numbers::pi);
           std::printf("  seed %d ball (%.3f %.3f): %.3f m at %.1f deg (error %.1f) in %.2f s\n",

@@ -3,9 +3,12 @@
 # body nose down so the lowered head sits just behind the ball, face down (tilt
 # -72, nod -15). The strike nods the face up and forward at the nod servo's top
 # speed (5.8 rad/s) while the neck tilts to -75: the face hits the ball a little
-# above its centre and it leaves rolling. Tuned with itinerary-tuner (sweeps of
-# crouch, tilt, nod and ball position); the ball must be within 5 mm of its point:
-# 7 mm nearer the head misses it.
+# above its centre and it leaves rolling; with the strike the front rotators swing
+# the front legs forward (-28 to -60 deg), which carries the face on into the ball.
+# Tuned with itinerary-tuner through the motion engine's path (walk stand, stand,
+# settle, kick; sweeps of ball position, front and rear rotators during the strike,
+# strike frames): works within 5 mm of its point; 10 mm farther or nearer rolls
+# the ball only 0.8-1.5 m (docs/motion.md).
 name: kick_forward_head
 kind: kick
 joints: [head_tilt, head_pan, head_nod,
@@ -15,14 +18,14 @@ joints: [head_tilt, head_pan, head_nod,
          rear_right_rotator, rear_right_abductor, rear_right_knee]
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
-  ball_R: [0.212, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
+  ball_R: [0.197, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
   tolerance: 0.005        # [m]
   direction_deg: 0        # straight ahead
-  distance: 1.75          # [m] typical roll on the carpet (median of ten seeds)
+  distance: 1.68          # [m] typical roll on the carpet (median of ten seeds)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee
   - [25,     -72,    0, -15,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # nose down, face down
-  - [8,      -75,    0,  40,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # strike: nod up
-  - [25,     -75,    0,  40,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # follow through
+  - [8,      -75,    0,  40,  -60,   8, 122,    -60,   8, 122,     -2,   8,  21,     -2,   8,  21]  # strike: nod up, front legs forward
+  - [25,     -75,    0,  40,  -60,   8, 122,    -60,   8, 122,     -2,   8,  21,     -2,   8,  21]  # follow through
   - [40,       0,    0,   0,  -23,   8,  53,    -23,   8,  53,    -26,   8,  65,    -26,   8,  65]  # back to stand

@@ -15,7 +15,7 @@ kick:
   ball_R: [0.18, 0.03]    # [m] ball centre in R: ahead of the chest, a little left
   tolerance: 0.005        # [m] (the hit degrades quickly beyond it)
   direction_deg: 90       # to the robot's left
-  distance: 1.55          # [m] typical roll on the carpet (median of ten seeds)
+  distance: 1.45          # [m] typical roll on the carpet (median of ten seeds, through the engine)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee

@@ -16,8 +16,7 @@ kick:
   ball_R: [0.18, -0.03]   # [m] ball centre in R: ahead of the chest, a little right
   tolerance: 0.005        # [m] (the hit degrades quickly beyond it)
   direction_deg: -90      # to the robot's right
-  distance: 1.45          # [m] typical roll on the carpet (median of ten seeds); 0.1 m short
-                          # of the left kick in the physics, cause unknown (docs/motion.md)
+  distance: 1.44          # [m] typical roll on the carpet (median of ten seeds, through the engine)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee
