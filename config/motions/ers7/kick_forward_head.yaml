@@ -3,12 +3,14 @@
 # body nose down so the lowered head sits just behind the ball, face down (tilt
 # -72, nod -15). The strike nods the face up and forward at the nod servo's top
 # speed (5.8 rad/s) while the neck tilts to -75: the face hits the ball a little
-# above its centre and it leaves rolling; with the strike the front rotators swing
-# the front legs forward (-28 to -60 deg), which carries the face on into the ball.
-# Tuned with itinerary-tuner through the motion engine's path (walk stand, stand,
-# settle, kick; sweeps of ball position, front and rear rotators during the strike,
-# strike frames): works within 5 mm of its point; 10 mm farther or nearer rolls
-# the ball only 0.8-1.5 m (docs/motion.md).
+# above its centre and it leaves rolling. With the nod the front legs swing far
+# forward (rotators -28 to -100 deg over the same 20 frames the nod takes): the
+# body lunges and the face sweeps on through the ball's region, so a ball 10 mm
+# off its point either way is still met. Tuned with itinerary-tuner through the
+# motion engine's path (walk stand, stand, settle, kick) on 3 x 3 grids of ball
+# offsets (sweeps of ball position, lunge, strike frames, crouch): on the
+# +-10 mm grid 1.53-1.86 m, thirty seeds within 10 mm 1.51-1.91 m; 15 mm
+# farther 1.27-1.48 m (short), 15 mm nearer 1.53-1.65 m.
 name: kick_forward_head
 kind: kick
 joints: [head_tilt, head_pan, head_nod,
@@ -18,14 +20,14 @@ joints: [head_tilt, head_pan, head_nod,
          rear_right_rotator, rear_right_abductor, rear_right_knee]
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
-  ball_R: [0.197, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
-  tolerance: 0.005        # [m]
+  ball_R: [0.200, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
+  tolerance: 0.010        # [m]
   direction_deg: 0        # straight ahead
-  distance: 1.68          # [m] typical roll on the carpet (median of ten seeds)
+  distance: 1.78          # [m] typical roll on the carpet (median of ten seeds)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee
   - [25,     -72,    0, -15,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # nose down, face down
-  - [8,      -75,    0,  40,  -60,   8, 122,    -60,   8, 122,     -2,   8,  21,     -2,   8,  21]  # strike: nod up, front legs forward
-  - [25,     -75,    0,  40,  -60,   8, 122,    -60,   8, 122,     -2,   8,  21,     -2,   8,  21]  # follow through
+  - [20,     -75,    0,  40, -100,   8, 122,   -100,   8, 122,     -2,   8,  21,     -2,   8,  21]  # strike: nod up, lunge
+  - [25,     -75,    0,  40, -100,   8, 122,   -100,   8, 122,     -2,   8,  21,     -2,   8,  21]  # follow through
   - [40,       0,    0,   0,  -23,   8,  53,    -23,   8,  53,    -26,   8,  65,    -26,   8,  65]  # back to stand
