@@ -1,5 +1,6 @@
 # perception: image + camera pose -> percepts (UChile1 2005 technical report §2):
-# colour table, run-length regions, rule-based objects, field-plane projections.
+# colour table, run-length regions, rule-based objects, field-plane projections,
+# lines, motion segmentation and ball tracking.
 # No LCM, ODE or OSMesa here; the tests that need rendered frames link UCHILSIM's
 # render libraries through tools/vision_frames.
 add_library(uchile_perception
@@ -7,6 +8,7 @@ add_library(uchile_perception
   camera_geometry.cc
   colour_table.cc
   line_detector.cc
+  motion_detector.cc
   object_detector.cc
   region_extractor.cc
   vision.cc)

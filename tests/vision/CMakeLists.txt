@@ -15,3 +15,9 @@ uchile_add_benchmark(vision_benchmark
 # stored expectation (regenerate: see the script's docstring).
 uchile_add_process_test(regression.vision_replay replay_regression_test.py
   LABELS vision regression TIMEOUT 120)
+
+# Motion segmentation on a stabilised background (report §2.5.3) on rendered frames.
+uchile_add_test(motion_detector_test
+  SOURCES motion_detector_test.cc ../../uchilsim/render/test/lsan_suppressions.cc
+  LABELS vision integration
+  LIBS uchile_vision_frames)
