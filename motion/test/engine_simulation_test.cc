@@ -23,9 +23,8 @@ constexpr double kDeg = std::numbers::pi / 180;
 
 // Ten seeds per kick: the ball anywhere within the kick's tolerance of its kick
 // point (uniform over the disc, from a seeded std::mt19937_64), put there in R
-// as the kick starts (where strategy would have brought it). The side kicks
-// roll it 1.38-1.49 m through the engine, short of the 1.5 m the forward kick
-// makes (docs/motion.md): held to 1.35 m until they are stronger.
+// as the kick starts (where strategy would have brought it). Every kick, the
+// side kicks too, must roll it at least 1.5 m (docs/motion.md).
 void ExpectKicks(double direction_deg, double min_distance) {
   std::vector<double> distances;
   double worst_error = 0;
@@ -66,7 +65,7 @@ void ExpectKicks(double direction_deg, double min_distance) {
                                         2 * std::numbers::pi);
     EXPECT_GE(moved.norm(), min_distance) << kick->name << " seed " << seed;
     EXPECT_LE(std::abs(error), 20 * kDeg) << kick->name << " seed " << seed;
-    EXPECT_GT(rig.trial().up_z(), 0.8) << "still standing";
+    EXPECT_GT(rig.trial().up_z(), 0.8) << kick->name << " seed " << seed << ": still standing";
     distances.push_back(moved.norm());
     worst_error = std::max(worst_error, std::abs(error) / kDeg);
   }
@@ -78,8 +77,8 @@ void ExpectKicks(double direction_deg, double min_distance) {
 
 TEST(EngineSimulationTest, AKickRequestSendsTheBallTheWayAsked) {
   ExpectKicks(0.0, 1.5);
-  ExpectKicks(90.0, 1.35);
-  ExpectKicks(-90.0, 1.35);
+  ExpectKicks(90.0, 1.5);
+  ExpectKicks(-90.0, 1.5);
 }
 
 TEST(EngineSimulationTest, ARobotOnItsSideGetsUpByItself) {

@@ -86,20 +86,10 @@ TEST(ItineraryPhysics, StandHoldsTheBodyLevelAtItsHeight) {
 TEST(ItineraryPhysics, ForwardHeadKickSendsTheBallOneAndAHalfMetresStraightAhead) {
   ExpectKick("kick_forward_head", 1.5, 20 * kDeg);
 }
-// Played as the engine plays them, the side kicks roll the ball 1.38-1.49 m
-// (docs/motion.md): held to what they do, 1.35 m, until they are stronger.
-TEST(ItineraryPhysics, LeftSideKickSendsTheBallOverOnePointThreeFiveMetresToTheLeft) {
-  ExpectKick("kick_left_side", 1.35, 20 * kDeg);
-}
-TEST(ItineraryPhysics, DISABLED_LeftSideKickSendsTheBallOneAndAHalfMetresToTheLeft) {
+TEST(ItineraryPhysics, LeftSideKickSendsTheBallOneAndAHalfMetresToTheLeft) {
   ExpectKick("kick_left_side", 1.5, 20 * kDeg);
 }
-TEST(ItineraryPhysics, RightSideKickSendsTheBallOverOnePointThreeFiveMetresToTheRight) {
-  ExpectKick("kick_right_side", 1.35, 20 * kDeg);
-}
-// The brief's 1.5 m, not met yet: disabled so it stays compiled and visible
-// (--gtest_also_run_disabled_tests).
-TEST(ItineraryPhysics, DISABLED_RightSideKickSendsTheBallOneAndAHalfMetresToTheRight) {
+TEST(ItineraryPhysics, RightSideKickSendsTheBallOneAndAHalfMetresToTheRight) {
   ExpectKick("kick_right_side", 1.5, 20 * kDeg);
 }
 
