@@ -58,7 +58,9 @@ MotionEngine::MotionEngine(const RobotModel& model, const RobotKinematics& kinem
       dribble_gait_(fs::exists(dribble_gait_file_) ? LoadGait(dribble_gait_file_) : normal_gait_),
       library_(ItineraryLibrary::LoadFolder(config_root / "motions" / ModelFileStem(model.name), model)),
       walk_(kinematics, normal_gait_),
-      head_control_(kinematics, params.head) {}
+      head_control_(kinematics, params.head),
+      kick_stand_(library_.Find("stand")),
+      dribble_grab_(library_.Find("dribble_grab")) {}
 
 bool MotionEngine::ReloadGaitsIfChanged() {
   if (TimeOf(normal_gait_file_) == gait_times_[0] && TimeOf(dribble_gait_file_) == gait_times_[1]) return false;
@@ -125,9 +127,11 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
   const bool tilted = std::abs(in.body_roll) > params_.fall_angle || std::abs(in.body_pitch) > params_.fall_angle;
   tilted_for_ = tilted ? tilted_for_ + in.dt : 0;
   const bool fallen = tilted_for_ >= params_.fall_time;
-  const bool getting_up = activity_ == Activity::kItinerary && player_.itinerary() &&
-                          player_.itinerary()->kind == Itinerary::Kind::kGetUp;
-  if (fallen && params_.auto_get_up && !getting_up) {
+  // A kick's crouch or lunge may pitch the body past the fall angle on purpose,
+  // and a get-up is the answer already: neither is a fall.
+  const Itinerary* running = activity_ == Activity::kItinerary ? player_.itinerary() : nullptr;
+  const bool meant = running && (running->kind == Itinerary::Kind::kGetUp || running->kind == Itinerary::Kind::kKick);
+  if (fallen && params_.auto_get_up && !meant) {
     if (const Itinerary* get_up = library_.GetUp(in.body_roll > 0 ? -1 : 1)) {
       walk_.Reset();
       then_ = nullptr;
@@ -159,7 +163,7 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
         if (!IsHead(j) || (playing && playing->drives[j])) q_[j] = frame[j];
       }
       if (!more) {
-        if (playing && playing->name == "dribble_grab") {
+        if (playing && playing == dribble_grab_) {
           dribbling_ = true;
           walk_.SetGait(dribble_gait_);
         }
@@ -181,13 +185,12 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
           walk_.SetGait(normal_gait_);
         }
       } else if (switch_state || WantsItinerary(request, &wanted)) {
-        if (switch_state) wanted = library_.Find("dribble_grab");
+        if (switch_state) wanted = dribble_grab_;
         walk_.Next({}, in.dt, &q_, &delta);  // stop first, then play it
         if (!walk_.status().stepping) {
           if (wanted) {
-            const Itinerary* stand = library_.Find("stand");
-            if (wanted->kind == Itinerary::Kind::kKick && stand) {
-              StartItinerary(stand);
+            if (wanted->kind == Itinerary::Kind::kKick && kick_stand_) {
+              StartItinerary(kick_stand_);
               then_ = wanted;
             } else {
               StartItinerary(wanted);

@@ -134,6 +134,8 @@ class MotionEngine {
   ItineraryLibrary library_;
   ParametricWalk walk_;
   HeadControl head_control_;
+  const Itinerary* kick_stand_;    // the library's "stand": kicks start from it
+  const Itinerary* dribble_grab_;  // the library's "dribble_grab": the dribble state starts with it
   FrameInterpolator body_, head_;
   ItineraryPlayer player_;
   Activity activity_ = Activity::kWaiting;

@@ -5,12 +5,13 @@
 # speed (5.8 rad/s) while the neck tilts to -75: the face hits the ball a little
 # above its centre and it leaves rolling. With the nod the front legs swing far
 # forward (rotators -28 to -100 deg over the same 20 frames the nod takes): the
-# body lunges and the face sweeps on through the ball's region, so a ball 10 mm
-# off its point either way is still met. Tuned with itinerary-tuner through the
-# motion engine's path (walk stand, stand, settle, kick) on 3 x 3 grids of ball
-# offsets (sweeps of ball position, lunge, strike frames, crouch): on the
-# +-10 mm grid 1.53-1.86 m, thirty seeds within 10 mm 1.51-1.91 m; 15 mm
-# farther 1.27-1.48 m (short), 15 mm nearer 1.53-1.65 m.
+# body lunges and the face sweeps on through the ball's region. Tuned with
+# itinerary-tuner through the motion engine's path (walk stand, stand, settle,
+# kick) on 3 x 3 grids of ball offsets (sweeps of ball position, lunge, strike
+# frames, crouch). With the re-evolved walk (its stand) a ball 10 mm off its
+# point could fall short (1.45 m) and going straight back to the stand from the
+# lunge could topple the robot: the front legs are now drawn back first, and
+# the tolerance is 8 mm (ten seeds: rig 1.53-1.84 m, engine 1.57-1.83 m).
 name: kick_forward_head
 kind: kick
 joints: [head_tilt, head_pan, head_nod,
@@ -21,13 +22,14 @@ joints: [head_tilt, head_pan, head_nod,
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
   ball_R: [0.200, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
-  tolerance: 0.010        # [m]
+  tolerance: 0.008        # [m]
   direction_deg: 0        # straight ahead
-  distance: 1.78          # [m] typical roll on the carpet (median of ten seeds)
+  distance: 1.75          # [m] typical roll on the carpet (median of ten seeds)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee
   - [25,     -72,    0, -15,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # nose down, face down
   - [20,     -75,    0,  40, -100,   8, 122,   -100,   8, 122,     -2,   8,  21,     -2,   8,  21]  # strike: nod up, lunge
   - [25,     -75,    0,  40, -100,   8, 122,   -100,   8, 122,     -2,   8,  21,     -2,   8,  21]  # follow through
-  - [40,       0,    0,   0,  -23,   8,  53,    -23,   8,  53,    -26,   8,  65,    -26,   8,  65]  # back to stand
+  - [40,     -75,    0,  40,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # front legs drawn back under the body, then
+  - [60,       0,    0,   0,  -23,   8,  53,    -23,   8,  53,    -26,   8,  65,    -26,   8,  65]  # back to stand (straight from the lunge it could topple)
