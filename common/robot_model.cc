@@ -15,13 +15,7 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;  // camera fields of view
 
 std::filesystem::path ModelFile(const std::filesystem::path& root, std::string_view model) {
   if (model.find('/') != std::string_view::npos || model.ends_with(".yaml")) return model;
-  std::string folder;
-  for (char c : model) {
-    if (std::isalnum(static_cast<unsigned char>(c))) {
-      folder += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    }
-  }
-  return root / folder / "interface.yaml";
+  return root / ModelFolder(model) / "interface.yaml";
 }
 
 std::vector<std::string> ReadNames(ParamReader& reader, std::string_view key) {
@@ -60,6 +54,14 @@ void ReadJointLimits(const std::filesystem::path& urdf_file, JointArray<JointLim
 }
 
 }  // namespace
+
+std::string ModelFolder(std::string_view model) {
+  std::string folder;
+  for (char c : model) {
+    if (std::isalnum(static_cast<unsigned char>(c))) folder += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return folder;
+}
 
 RobotModel RobotModel::Load(const std::filesystem::path& models_root, std::string_view model) {
   const auto file = ModelFile(models_root, model);

@@ -52,4 +52,8 @@ struct RobotModel {
   static RobotModel LoadFile(const std::filesystem::path& file);
 };
 
+/// "ERS-7" -> "ers7": the model's folder name in models/, and the stem of its
+/// files elsewhere (config/gaits/ers7.yaml, config/motions/ers7/).
+std::string ModelFolder(std::string_view model);
+
 }  // namespace uchile

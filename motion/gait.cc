@@ -32,6 +32,15 @@ void InRange(const ParamReader& reader, const char* key, double value, double lo
   }
 }
 
+/// `forward`, `left` and `turn` of a mapping, each checked to lie in [lo, hi].
+void ReadAxes(ParamReader& reader, double lo, double hi, const char* unit, double* forward, double* left,
+              double* turn) {
+  for (const auto& [key, value] : {std::pair{"forward", forward}, {"left", left}, {"turn", turn}}) {
+    reader.Read(key, value);
+    InRange(reader, key, *value, lo, hi, unit);
+  }
+}
+
 }  // namespace
 
 double Gait::ground_time() const { return locus_length / ground_speed; }
@@ -80,26 +89,12 @@ void ReadParams(ParamReader& reader, Gait* gait) {
     }
   }
   if (reader.Has("max_speed")) {
-    ParamReader& m = reader.Child("max_speed");
-    m.Read("forward", &gait->max_speed.forward);
-    m.Read("left", &gait->max_speed.left);
-    m.Read("turn", &gait->max_speed.turn);
-    for (const char* key : {"forward", "left", "turn"}) {
-      double value = 1;
-      m.Read(key, &value);
-      InRange(m, key, value, 0.01, 10, "");
-    }
+    ReadAxes(reader.Child("max_speed"), 0.01, 10, "", &gait->max_speed.forward, &gait->max_speed.left,
+             &gait->max_speed.turn);
   }
   if (reader.Has("max_acceleration")) {
-    ParamReader& a = reader.Child("max_acceleration");
-    a.Read("forward", &gait->max_acceleration.forward);
-    a.Read("left", &gait->max_acceleration.left);
-    a.Read("turn", &gait->max_acceleration.turn);
-    for (const char* key : {"forward", "left", "turn"}) {
-      double value = 1;
-      a.Read(key, &value);
-      InRange(a, key, value, 0.01, 100, " per s^2");
-    }
+    ReadAxes(reader.Child("max_acceleration"), 0.01, 100, " per s^2", &gait->max_acceleration.forward,
+             &gait->max_acceleration.left, &gait->max_acceleration.turn);
   }
   if (reader.Has("gains")) {
     ParamReader& g = reader.Child("gains");

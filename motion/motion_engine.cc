@@ -1,7 +1,6 @@
 #include "motion/motion_engine.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <utility>
 
@@ -38,25 +37,17 @@ std::filesystem::file_time_type TimeOf(const fs::path& file) {
 }
 }  // namespace
 
-std::string ModelFileStem(const std::string& model_name) {
-  std::string stem;
-  for (char c : model_name) {
-    if (std::isalnum(static_cast<unsigned char>(c))) stem += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return stem;
-}
-
 MotionEngine::MotionEngine(const RobotModel& model, const RobotKinematics& kinematics, const Params& params,
                            const fs::path& config_root)
     : model_(model),
       kinematics_(kinematics),
       params_(params),
-      normal_gait_file_(config_root / "gaits" / (ModelFileStem(model.name) + ".yaml")),
-      dribble_gait_file_(config_root / "gaits" / (ModelFileStem(model.name) + "_dribble.yaml")),
+      normal_gait_file_(config_root / "gaits" / (ModelFolder(model.name) + ".yaml")),
+      dribble_gait_file_(config_root / "gaits" / (ModelFolder(model.name) + "_dribble.yaml")),
       gait_times_{TimeOf(normal_gait_file_), TimeOf(dribble_gait_file_)},
       normal_gait_(LoadGait(normal_gait_file_)),
       dribble_gait_(fs::exists(dribble_gait_file_) ? LoadGait(dribble_gait_file_) : normal_gait_),
-      library_(ItineraryLibrary::LoadFolder(config_root / "motions" / ModelFileStem(model.name), model)),
+      library_(ItineraryLibrary::LoadFolder(config_root / "motions" / ModelFolder(model.name), model)),
       walk_(kinematics, normal_gait_),
       head_control_(kinematics, params.head),
       kick_stand_(library_.Find("stand")),

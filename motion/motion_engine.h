@@ -150,7 +150,5 @@ class MotionEngine {
 };
 
 void ReadParams(ParamReader& reader, MotionEngine::Params* params);
-/// "ERS-7" -> "ers7": the name of the model's gait and itinerary files.
-std::string ModelFileStem(const std::string& model_name);
 
 }  // namespace uchile::motion

@@ -172,7 +172,7 @@ int Main(int argc, char** argv) {
   if (!numbers.empty() && numbers.size() != 3) throw ConfigError("give FORWARD LEFT TURN, three numbers");
   if (!plot.empty() && !sweep) throw ConfigError("--plot: only with --sweep");
   const motion::Gait gait = motion::LoadGait(
-      gait_file.empty() ? root + "/config/gaits/" + motion::ModelFileStem(model) + ".yaml" : gait_file);
+      gait_file.empty() ? root + "/config/gaits/" + ModelFolder(model) + ".yaml" : gait_file);
   if (!sweep) {
     const motion::WalkCommand c =
         numbers.empty() ? motion::WalkCommand{0.2, 0, 0} : motion::WalkCommand{numbers[0], numbers[1], numbers[2]};

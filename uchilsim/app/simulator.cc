@@ -2,7 +2,6 @@
 
 #include "uchilsim/app/camera_pipeline.h"
 
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -45,10 +44,7 @@ constexpr double kPeriod = kPeriodUs * 1e-6;
 
 /// "ERS-7" -> models/ers7/ers7.urdf
 fs::path UrdfOf(const std::string& root, const std::string& model) {
-  std::string folder;
-  for (char c : model) {
-    if (std::isalnum(static_cast<unsigned char>(c))) folder += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
+  const std::string folder = ModelFolder(model);
   return fs::path(root) / "models" / folder / (folder + ".urdf");
 }
 
