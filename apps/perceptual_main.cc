@@ -94,6 +94,22 @@ void FillLines(const perception::LineDetector::Output& found,
   }
 }
 
+void FillBall(const perception::Vision::Output& seen, uchile_msgs::tracked_ball_t* m) {
+  const perception::BallTracker::Output& ball = seen.ball;
+  m->tracked = ball.tracked;
+  m->source = !ball.detected ? uchile_msgs::tracked_ball_t::SOURCE_NONE
+              : seen.ball_source == perception::BallTracker::Source::kColour
+                  ? uchile_msgs::tracked_ball_t::SOURCE_COLOUR
+                  : uchile_msgs::tracked_ball_t::SOURCE_MOTION;
+  m->frames_coasted = static_cast<std::int16_t>(std::min(ball.frames_coasted, 32767));
+  m->x = static_cast<float>(ball.p_R.x());
+  m->y = static_cast<float>(ball.p_R.y());
+  m->vx = static_cast<float>(ball.v_R.x());
+  m->vy = static_cast<float>(ball.v_R.y());
+  m->position_sigma = static_cast<float>(ball.position_sigma);
+  m->confidence = static_cast<float>(ball.confidence);
+}
+
 int PerceptualMain(int argc, char** argv) {
   apps::ProcessContext process(
       apps::ParseProcessOptions(
@@ -108,13 +124,11 @@ int PerceptualMain(int argc, char** argv) {
 
   localization::OdometryLocalizer localizer(
       process.Load<localization::OdometryLocalizer::Params>("odometry_localizer"));
-  const auto vision_params = process.Load<perception::Vision::Params>("vision");
-  const std::filesystem::path table_file = ColourTableFile(process, vision_params.colour_table);
+  const auto vision_config = process.LoadWith(perception::Vision::LoadConfig);
+  const std::filesystem::path table_file = ColourTableFile(process, vision_config.vision.colour_table);
   const RobotKinematics kinematics = RobotKinematics::Load(process.model());
-  perception::Vision vision(vision_params, perception::ColourTable::Load(table_file),
-                            process.Load<perception::ObjectDetector::Params>("object_detector"),
-                            process.model().camera, kinematics,
-                            process.Load<perception::LineDetector::Params>("line_detector"));
+  perception::Vision vision(vision_config, perception::ColourTable::Load(table_file),
+                            process.model().camera, kinematics);
   process.LogParameterOrigins();
   process.Log("colour table " + table_file.string());
 
@@ -148,10 +162,13 @@ int PerceptualMain(int argc, char** argv) {
                      {{frame->head_tilt, frame->head_pan, frame->head_nod},
                       frame->body_roll,
                       frame->body_pitch,
-                      body_height}},
+                      body_height},
+                     static_cast<double>(frame->utime) * 1e-6,
+                     {motion.odometry.x, motion.odometry.y, motion.odometry.theta}},
                     &seen);
       FillObjects(seen.objects, &percepts);
       FillLines(seen.lines, &percepts);
+      FillBall(seen, &percepts.ball);
       runtime.Publish(process.channels().percepts, percepts);
 
       localizer.Update(motion, &estimate);

@@ -43,6 +43,11 @@ class ProcessContext {
   Params Load(std::string_view module) {
     return LoadParams<Params>(config_, module, &origins_);
   }
+  /// The same for a bundle of modules: `load(config path, origins)`, e.g. Vision::LoadConfig.
+  template <typename Loader>
+  auto LoadWith(Loader load) {
+    return load(config_, &origins_);
+  }
   /// Prints which file every module's parameters came from.
   void LogParameterOrigins() const;
   void Log(const std::string& text) const;

@@ -14,7 +14,7 @@ add_library(uchile_perception
   vision.cc)
 target_include_directories(uchile_perception PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uchile_perception PUBLIC uchile_common Eigen3::Eigen PRIVATE uchile_warnings)
-# The per-pixel loop runs on every frame; -O3 as for the camera model.
-set_source_files_properties(region_extractor.cc PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+# The per-pixel loops run on every frame; -O3 as for the camera model.
+set_source_files_properties(region_extractor.cc motion_detector.cc PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 
 add_subdirectory(test)

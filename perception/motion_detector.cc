@@ -5,6 +5,15 @@
 
 namespace uchile::perception {
 
+namespace {
+
+// A grid cell of the motion history.
+constexpr std::uint8_t kMovedNow = 1;     // moved in this frame
+constexpr std::uint8_t kMovedLately = 2;  // moved within history_time
+constexpr std::uint8_t kVisited = 4;      // taken into a blob
+
+}  // namespace
+
 MotionDetector::MotionDetector(const CameraSpec& camera, const Params& params) : params_(params) {
   // The pinhole of the renderer and the camera geometry (perception/camera_geometry.h).
   fx_ = camera.width_px / 2.0 / std::tan(camera.horizontal_fov / 2);
@@ -18,117 +27,200 @@ MotionDetector::MotionDetector(const CameraSpec& camera, const Params& params) :
   background_.assign(static_cast<std::size_t>(camera.width_px * camera.height_px), 0);
   next_background_.assign(background_.size(), 0);
   last_moved_.assign(cells, -1e9);
-  label_.assign(cells, 0);
+  moving_.assign(static_cast<std::size_t>((columns_ + 2) * (rows_ + 2)), 0);
+  cell_row_.resize(moving_.size());
+  cell_column_.resize(moving_.size());
+  for (std::size_t i = 0; i < moving_.size(); ++i) {
+    cell_row_[i] = static_cast<std::int16_t>(static_cast<int>(i) / (columns_ + 2) - 1);
+    cell_column_[i] = static_cast<std::int16_t>(static_cast<int>(i) % (columns_ + 2) - 1);
+  }
   stack_.assign(cells, 0);
+}
+
+// Where a pixel of this frame was in the last one, as a projective map of the
+// pixel (x, y) (indices, centre at x + 0.5): h = M [x, y, 1], u = h0 / h2,
+// v = h1 / h2 in the last image's index coordinates. With the ray d = A [x, y, 1]
+// in O (A = R_OC K^-1) and the last camera (R_l, e_l):
+//   a ray above the horizon is a direction:  M_sky = K' R_l^T A;
+//   a ray that meets the ground z = 0 meets it at g = e - d e_z / d_z, and
+//   (-d_z / e_z) (g - e_l) = (e - e_l)(-n^T d / e_z) + d, so (n = +z)
+//                                            M_ground = K' R_l^T (I - (e - e_l) n^T / e_z) A.
+// (K' is K with the principal point moved by half a pixel to index coordinates.)
+struct MotionDetector::Registration {
+  Eigen::Matrix3d sky, ground;
+  Eigen::Vector3d ray_z;  // n^T A: the ray's z in O, < 0 when it points down
+  bool has_ground;
+};
+
+MotionDetector::Registration MotionDetector::Register(const Eigen::Isometry3d& X_OC) const {
+  Eigen::Matrix3d K_inv;
+  K_inv << 1 / fx_, 0, (0.5 - cx_) / fx_, 0, 1 / fy_, (0.5 - cy_) / fy_, 0, 0, 1;
+  Eigen::Matrix3d K_index;
+  K_index << fx_, 0, cx_ - 0.5, 0, fy_, cy_ - 0.5, 0, 0, 1;
+  const Eigen::Matrix3d A = X_OC.linear() * K_inv;
+  const Eigen::Matrix3d to_last = K_index * X_OC_last_.linear().transpose();
+  const Eigen::Vector3d e = X_OC.translation(), e_last = X_OC_last_.translation();
+  Registration r;
+  r.sky = to_last * A;
+  r.has_ground = e.z() > 1e-6;
+  r.ground = r.has_ground ? Eigen::Matrix3d(to_last *
+                                            (Eigen::Matrix3d::Identity() -
+                                             (e - e_last) * Eigen::Vector3d::UnitZ().transpose() / e.z()) *
+                                            A)
+                          : r.sky;
+  r.ray_z = A.row(2).transpose();
+  return r;
 }
 
 void MotionDetector::Update(const YuvImage& image, const Eigen::Isometry3d& X_OC, double time, Output* out) {
   const int step = std::max(params_.step, 1);
-  out->num_blobs = 0;
-  out->moving_cells = 0;
-  out->cells = columns_ * rows_;
-  // Where each pixel's ray was in the last frame: a ray that meets the ground
-  // at the point it meets (the carpet in front of the robot is near enough for
-  // the camera's own motion to shift it), a ray above the horizon as a direction.
-  const Eigen::Isometry3d X_CO_last = X_OC_last_.inverse();
-  const float rate = static_cast<float>(std::clamp(params_.background_rate, 0.0, 1.0));
   const int w = image.width, h = image.height;
-  // Where a pixel of this frame was in the last one: the background there
-  // (bilinear), and the range of the 3 x 3 background pixels around it, so
-  // that an edge shifted by a pixel's misregistration or aliasing is not
-  // motion; false where it was out of view.
-  struct Before {
-    float value, low, high;
-  };
-  auto stabilised = [&](int x, int y, Before* out_before) {
-    if (!has_background_) return false;
-    const Eigen::Vector3d ray_O = X_OC.linear() * Eigen::Vector3d((x + 0.5 - cx_) / fx_, (y + 0.5 - cy_) / fy_, 1.0);
-    const Eigen::Vector3d& eye = X_OC.translation();
-    const Eigen::Vector3d ray = ray_O.z() < -1e-9 && eye.z() > 0
-                                    ? Eigen::Vector3d(X_CO_last * (eye + ray_O * (-eye.z() / ray_O.z())))
-                                    : Eigen::Vector3d(X_CO_last.linear() * ray_O);
-    if (ray.z() <= 1e-6) return false;
-    const double u = fx_ * ray.x() / ray.z() + cx_ - 0.5, v = fy_ * ray.y() / ray.z() + cy_ - 0.5;
-    if (!(u >= 1 && v >= 1 && u <= w - 2 && v <= h - 2)) return false;
-    const int x0 = std::min(static_cast<int>(u), w - 2), y0 = std::min(static_cast<int>(v), h - 2);
-    const float fu = static_cast<float>(u - x0), fv = static_cast<float>(v - y0);
-    const float* b = &background_[static_cast<std::size_t>(y0 * w + x0)];
-    out_before->value = (1 - fv) * ((1 - fu) * b[0] + fu * b[1]) + fv * ((1 - fu) * b[w] + fu * b[w + 1]);
-    const int xn = static_cast<int>(std::lround(u)), yn = static_cast<int>(std::lround(v));
-    out_before->low = out_before->high = out_before->value;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const float n = background_[static_cast<std::size_t>((yn + dy) * w + xn + dx)];
-        out_before->low = std::min(out_before->low, n);
-        out_before->high = std::max(out_before->high, n);
-      }
-    }
-    return true;
-  };
   if (background_.size() != static_cast<std::size_t>(w * h)) {
     background_.assign(static_cast<std::size_t>(w * h), 0);
     next_background_.assign(background_.size(), 0);
     has_background_ = false;
   }
+  const Registration reg = Register(X_OC);
+  // The registration in float, both maps side by side: coefficient k of row r
+  // of map m is M[m][r][k], applied to (x, y, 1).
+  float M[2][3][3];
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) {
+      M[0][r][k] = static_cast<float>(reg.sky(r, k));
+      M[1][r][k] = static_cast<float>(reg.ground(r, k));
+    }
+  }
+  const float down_x = static_cast<float>(reg.ray_z.x()), down_y = static_cast<float>(reg.ray_z.y()),
+              down_1 = static_cast<float>(reg.ray_z.z());
+  const float u_max = static_cast<float>(w - 2), v_max = static_cast<float>(h - 2);
+  const float* background = background_.data();
+  // Where pixel (x, y) was in the last frame: the bilinear sample of the
+  // background there and its nearest background pixel; false when it was out of view.
+  auto sample = [&](int x, int y, float* value, const float** nearest) {
+    const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+    const int m = reg.has_ground && down_x * fx + down_y * fy + down_1 < 0;
+    const float hz = M[m][2][0] * fx + M[m][2][1] * fy + M[m][2][2];
+    if (!(hz > 1e-9f)) return false;
+    const float inv = 1 / hz;
+    const float u = (M[m][0][0] * fx + M[m][0][1] * fy + M[m][0][2]) * inv;
+    const float v = (M[m][1][0] * fx + M[m][1][1] * fy + M[m][1][2]) * inv;
+    if (!(u >= 1 && v >= 1 && u <= u_max && v <= v_max)) return false;
+    const int x0 = static_cast<int>(u), y0 = static_cast<int>(v);
+    const float fu = u - static_cast<float>(x0), fv = v - static_cast<float>(y0);
+    const float* p = background + y0 * w + x0;
+    *value = (1 - fv) * ((1 - fu) * p[0] + fu * p[1]) + fv * ((1 - fu) * p[w] + fu * p[w + 1]);
+    *nearest = p + (fv >= 0.5f) * w + (fu >= 0.5f);
+    return true;
+  };
+
+  // Background subtraction on the grid: a cell moves when its luma is outside
+  // the range of the 3 x 3 background pixels around where it was (so that an
+  // edge shifted by a pixel's misregistration or aliasing is not motion).
   const float threshold = static_cast<float>(params_.threshold);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const float luma = image.y[image.Index(x, y)];
-      Before before{luma, luma, luma};  // a pixel new to the view starts as itself
-      const bool seen = stabilised(x, y, &before);
-      next_background_[static_cast<std::size_t>(y * w + x)] = before.value + rate * (luma - before.value);
-      if (!seen || x % step != 0 || y % step != 0) continue;
-      if (luma > before.high + threshold || luma < before.low - threshold) {
-        last_moved_[static_cast<std::size_t>((y / step) * columns_ + x / step)] = time;
+  if (has_background_) {
+    for (int r = 0; r < rows_; ++r) {
+      const int y = r * step;
+      const std::uint8_t* row = &image.y[image.Index(0, y)];
+      double* moved = &last_moved_[static_cast<std::size_t>(r * columns_)];
+      for (int c = 0; c < columns_; ++c) {
+        const int x = c * step;
+        float before;
+        const float* n;
+        if (!sample(x, y, &before, &n)) continue;
+        float low = before, high = before;
+        for (const int dy : {-w, 0, w}) {
+          low = std::min({low, n[dy - 1], n[dy], n[dy + 1]});
+          high = std::max({high, n[dy - 1], n[dy], n[dy + 1]});
+        }
+        const float luma = row[x];
+        if (luma > high + threshold || luma < low - threshold) moved[c] = time;
       }
     }
   }
-  std::swap(background_, next_background_);
+  // The next background: this frame itself at rate 1; else every pixel's
+  // registered background moved towards it (a pixel new to the view starts as itself).
+  const float rate = static_cast<float>(std::clamp(params_.background_rate, 0.0, 1.0));
+  if (rate < 1 && has_background_) {
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* row = &image.y[image.Index(0, y)];
+      float* next = &next_background_[static_cast<std::size_t>(y * w)];
+      for (int x = 0; x < w; ++x) {
+        const float luma = row[x];
+        float before = luma;
+        const float* n;
+        sample(x, y, &before, &n);
+        next[x] = before + rate * (luma - before);
+      }
+    }
+    std::swap(background_, next_background_);
+  } else {
+    std::copy(image.y.begin(), image.y.end(), background_.begin());
+  }
   X_OC_last_ = X_OC;
   has_background_ = true;
 
-  // The moving cells (motion history), then their 4-connected blobs.
-  std::fill(label_.begin(), label_.end(), 0);
-  for (std::size_t cell = 0; cell < label_.size(); ++cell) {
-    if (time - last_moved_[cell] <= params_.history_time) {
-      label_[cell] = -1;
-      ++out->moving_cells;
+  // Motion history: the cells that moved within history_time, on a grid with
+  // a one-cell border of still cells (so the blob search needs no bounds checks).
+  const int stride = columns_ + 2;
+  out->num_blobs = 0;
+  out->cells = columns_ * rows_;
+  const double since = time - params_.history_time;
+  const int columns = columns_;
+  int moving_cells = 0;
+  for (int r = 0; r < rows_; ++r) {
+    const double* moved = &last_moved_[static_cast<std::size_t>(r * columns)];
+    std::uint8_t* mask = &moving_[static_cast<std::size_t>((r + 1) * stride + 1)];
+    for (int c = 0; c < columns; ++c) {
+      mask[c] = moved[c] == time ? kMovedNow : moved[c] >= since ? kMovedLately : 0;
+      moving_cells += mask[c] != 0;
     }
   }
-  int next_label = 0;
-  for (std::size_t seed = 0; seed < label_.size(); ++seed) {
-    if (label_[seed] != -1) continue;
-    ++next_label;
+  out->moving_cells = moving_cells;
+  // Their 8-connected blobs (flood fill), each centred on the cells that moved
+  // in this frame when it has any (a moving ball's two crescents): the
+  // history's trail would drag the centre behind.
+  const int neighbours[8] = {-stride - 1, -stride, -stride + 1, -1, 1, stride - 1, stride, stride + 1};
+  auto unvisited = [&](std::size_t cell) { return moving_[cell] != 0 && !(moving_[cell] & kVisited); };
+  for (int seed = stride; moving_cells > 0 && seed < stride * (rows_ + 1); ++seed) {
+    if (!unvisited(static_cast<std::size_t>(seed))) continue;
     Blob blob;
     blob.left = blob.top = 1 << 30;
     blob.right = blob.bottom = -1;
-    double su = 0, sv = 0;
-    int top = 0;
-    stack_[static_cast<std::size_t>(top++)] = static_cast<int>(seed);
-    label_[seed] = next_label;
+    long su = 0, sv = 0, now_su = 0, now_sv = 0;
+    int now = 0, top = 0;
+    stack_[static_cast<std::size_t>(top++)] = seed;
+    moving_[static_cast<std::size_t>(seed)] |= kVisited;
     while (top > 0) {
-      const int cell = stack_[static_cast<std::size_t>(--top)];
-      const int r = cell / columns_, c = cell % columns_;
+      const auto cell = static_cast<std::size_t>(stack_[static_cast<std::size_t>(--top)]);
+      const int r = cell_row_[cell], c = cell_column_[cell];
       ++blob.cells;
-      su += c * step;
-      sv += r * step;
-      blob.left = std::min(blob.left, c * step);
-      blob.right = std::max(blob.right, c * step);
-      blob.top = std::min(blob.top, r * step);
-      blob.bottom = std::max(blob.bottom, r * step);
-      const int neighbours[8][2] = {{r - 1, c}, {r + 1, c}, {r, c - 1}, {r, c + 1},
-                                    {r - 1, c - 1}, {r - 1, c + 1}, {r + 1, c - 1}, {r + 1, c + 1}};
-      for (const auto& [nr, nc] : neighbours) {
-        if (nr < 0 || nr >= rows_ || nc < 0 || nc >= columns_) continue;
-        const auto n = static_cast<std::size_t>(nr * columns_ + nc);
-        if (label_[n] != -1) continue;
-        label_[n] = next_label;
+      su += c;
+      sv += r;
+      if (moving_[cell] & kMovedNow) {
+        ++now;
+        now_su += c;
+        now_sv += r;
+      }
+      blob.left = std::min(blob.left, c);
+      blob.right = std::max(blob.right, c);
+      blob.top = std::min(blob.top, r);
+      blob.bottom = std::max(blob.bottom, r);
+      for (const int d : neighbours) {
+        const std::size_t n = cell + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(d));
+        if (!unvisited(n)) continue;
+        moving_[n] |= kVisited;
         stack_[static_cast<std::size_t>(top++)] = static_cast<int>(n);
       }
     }
     if (blob.cells < params_.min_pixels) continue;
-    blob.u = su / blob.cells;
-    blob.v = sv / blob.cells;
+    const bool centre_on_now = now > 0;
+    const double cells = centre_on_now ? now : blob.cells;
+    blob.u = static_cast<double>(centre_on_now ? now_su : su) * step / cells;
+    blob.v = static_cast<double>(centre_on_now ? now_sv : sv) * step / cells;
+    blob.left *= step;
+    blob.right *= step;
+    blob.top *= step;
+    blob.bottom *= step;
     // Keep the largest kMaxBlobs: when full, the new one replaces the smallest if larger.
     if (out->num_blobs < kMaxBlobs) {
       out->blobs[static_cast<std::size_t>(out->num_blobs++)] = blob;

@@ -17,11 +17,16 @@
 // that bridges frames without a detection and picks among double detections.
 //
 // The background is kept per pixel and sampled bilinearly; motion is looked
-// for on every `step`-th pixel of every `step`-th row.
+// for on every `step`-th pixel of every `step`-th row. The registration is a
+// projective map of the pixel (one for rays that meet the ground, one for rays
+// above the horizon), so it costs a few multiplications per pixel; at
+// background_rate 1 (the background is the last frame) only the grid is
+// registered. Cost: about 40 us per 208x160 frame at step 2 (vision_benchmark).
 // Allocation: none after construction.
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "common/config.h"
@@ -42,7 +47,7 @@ class MotionDetector {
 
   struct Blob {
     int left = 0, top = 0, right = 0, bottom = 0;  ///< [px] bounding box, inclusive
-    double u = 0, v = 0;                           ///< [px] centre of its cells
+    double u = 0, v = 0;  ///< [px] centre of its cells that moved in this frame, else of all
     int cells = 0;                                 ///< grid cells in it
   };
   static constexpr int kMaxBlobs = 8;
@@ -63,12 +68,17 @@ class MotionDetector {
   void Reset() { has_background_ = false; }
 
  private:
+  struct Registration;
+  Registration Register(const Eigen::Isometry3d& X_OC) const;
+
   Params params_;
   double fx_, fy_, cx_, cy_;
   int columns_, rows_;
   std::vector<float> background_, next_background_;  // per pixel, in the last frame's camera
   std::vector<double> last_moved_;                    // [s] per grid cell
-  std::vector<int> label_, stack_;                    // blob search
+  std::vector<std::uint8_t> moving_;                  // per grid cell, with a border of still cells
+  std::vector<std::int16_t> cell_row_, cell_column_;  // of each cell of moving_
+  std::vector<int> stack_;                            // blob search
   Eigen::Isometry3d X_OC_last_ = Eigen::Isometry3d::Identity();
   bool has_background_ = false;
 };

@@ -2,25 +2,34 @@
 // Vision: the perception step of one camera frame (UChile1 2005 technical
 // report §2), in this fixed order: segmentation, run-length encoding,
 // labelling and regions (RegionExtractor, §2.1-2.4), objects with their
-// distances and azimuths (ObjectDetector, §2.5.1 and §2.6), then line points
-// by visual sonar (LineDetector, §2.5.2).
+// distances and azimuths (ObjectDetector, §2.5.1 and §2.6), line points by
+// visual sonar (LineDetector, §2.5.2), then the motion-based ball tracking of
+// §2.5.3: moving blobs on the stabilised background (MotionDetector) and the
+// colour ball are the candidates of the ball's Kalman filter (BallTracker).
 //
 // Requires (Inputs): the YUV image and the camera pose at exposure (head
 // angles, body roll and pitch from the frame; body height from odometry, or
-// Params::default_body_height when odometry does not know it, i.e. reports 0).
-// Provides (Output): the segmented image, runs and regions, and the objects.
-// Parameters: config/defaults/vision.yaml (this struct), object_detector.yaml
-// and line_detector.yaml.
+// Params::default_body_height when odometry does not know it, i.e. reports 0),
+// the exposure time and the odometry pose (for the stabilisation and for
+// carrying the ball's track along with the robot).
+// Provides (Output): the segmented image, runs and regions, the objects, the
+// line points, the moving blobs and the tracked ball (in R at exposure).
+// Parameters: config/defaults/vision.yaml (Params), object_detector.yaml,
+// line_detector.yaml, motion_detector.yaml and ball_tracker.yaml (Config).
 // Allocation: none per frame once the output has held one frame of this size
 // (test VisionAllocation).
 
+#include <array>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "common/config.h"
 #include "perception/camera_geometry.h"
 #include "perception/colour_table.h"
+#include "perception/ball_tracker.h"
 #include "perception/line_detector.h"
+#include "perception/motion_detector.h"
 #include "perception/object_detector.h"
 #include "perception/region_extractor.h"
 
@@ -34,20 +43,40 @@ class Vision {
     /// [m] B's height above the ground used when odometry reports 0 (the
     /// ERS-7 standing in the engine's safe posture).
     double default_body_height = 0.144;
+    /// [m per m of distance], at least 5 cm: the position error of a moving
+    /// blob's centre taken as the ball (the blob is the ball's crescents).
+    double motion_candidate_sigma = 0.1;
   };
+  /// Every module's parameters.
+  struct Config {
+    Params vision;
+    ObjectDetector::Params objects;
+    LineDetector::Params lines;
+    MotionDetector::Params motion;
+    BallTracker::Params ball_tracker;
+  };
+  /// Loads every module's parameters along `path`, recording where from.
+  static Config LoadConfig(const ConfigPath& path, std::vector<ParamOrigin>* origins);
+
   struct Inputs {
     const YuvImage* image = nullptr;
     CameraPoseInputs pose;
+    double time = 0;  ///< [s] exposure
+    /// (x [m], y [m], theta [rad]) of R in the odometry frame O at exposure.
+    Eigen::Vector3d odometry = Eigen::Vector3d::Zero();
   };
   struct Output {
     RegionExtractor::Output regions;
     ObjectDetector::Output objects;
     LineDetector::Output lines;
+    MotionDetector::Output motion;
+    BallTracker::Output ball;  ///< the tracked ball, in R at exposure
+    /// Where ball.accepted_candidate came from, when it is >= 0.
+    BallTracker::Source ball_source = BallTracker::Source::kColour;
   };
 
-  Vision(const Params& params, ColourTable table, const ObjectDetector::Params& objects,
-         const CameraSpec& camera, const RobotKinematics& kinematics,
-         const LineDetector::Params& lines = LineDetector::Params{});
+  Vision(const Config& config, ColourTable table, const CameraSpec& camera,
+         const RobotKinematics& kinematics);
 
   void Update(const Inputs& inputs, Output* output);
 
@@ -55,12 +84,18 @@ class Vision {
   const ColourTable& table() const { return table_; }
 
  private:
-  Params params_;
+  Config config_;
   ColourTable table_;
   RegionExtractor regions_;
   ObjectDetector objects_;
   LineDetector lines_;
   CameraGeometry camera_;
+  MotionDetector motion_;
+  BallTracker ball_tracker_;
+  std::array<BallTracker::Candidate, 1 + MotionDetector::kMaxBlobs> candidates_{};
+  double last_time_ = 0;
+  Eigen::Vector3d last_odometry_ = Eigen::Vector3d::Zero();
+  bool has_last_ = false;
 };
 
 /// Reads config/defaults/vision.yaml; throws ConfigError naming the file and key.

@@ -92,6 +92,10 @@ std::string CheckPercepts(const uchile_msgs::vision_percepts_t& p) {
   for (const auto& point : p.line_points) {
     if (!AllFinite({point.alpha, point.beta})) return "a line point's angles are not finite";
   }
+  const auto& ball = p.ball;
+  if (!AllFinite({ball.x, ball.y, ball.vx, ball.vy, ball.position_sigma, ball.confidence})) {
+    return "the tracked ball is not finite";
+  }
   return "";
 }
 

@@ -24,7 +24,7 @@ TEST(VisionAllocation, UpdateAllocatesNothingAfterTheFirstFrame) {
       }
     }
   }
-  Vision vision({}, table, ObjectDetector::Params{}, model.camera, kinematics);
+  Vision vision({}, table, model.camera, kinematics);
   YuvImage image;
   image.Resize(model.camera.width_px, model.camera.height_px);
   auto paint = [&](int x0, int y0, int x1, int y1, ColourClass c) {

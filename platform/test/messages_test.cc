@@ -28,6 +28,7 @@
 #include "uchile_msgs/team_message_t.hpp"
 #include "uchile_msgs/tick_ack_t.hpp"
 #include "uchile_msgs/tick_t.hpp"
+#include "uchile_msgs/tracked_ball_t.hpp"
 #include "uchile_msgs/vision_percepts_t.hpp"
 
 namespace uchile_msgs {
@@ -306,6 +307,21 @@ tick_ack_t Sample<tick_ack_t>() {
 }
 
 template <>
+tracked_ball_t Sample<tracked_ball_t>() {
+  tracked_ball_t m{};
+  m.tracked = 1;
+  m.source = tracked_ball_t::SOURCE_MOTION;
+  m.frames_coasted = 2;
+  m.x = 1.25f;
+  m.y = -0.5f;
+  m.vx = 0.75f;
+  m.vy = -0.125f;
+  m.position_sigma = 0.0625f;
+  m.confidence = 0.8f;
+  return m;
+}
+
+template <>
 vision_percepts_t Sample<vision_percepts_t>() {
   vision_percepts_t m{};
   m.utime = 1234567890123;
@@ -329,6 +345,7 @@ vision_percepts_t Sample<vision_percepts_t>() {
     m.line_points.push_back(point);
   }
   m.num_line_points = 3;
+  m.ball = Sample<tracked_ball_t>();
   return m;
 }
 
@@ -346,7 +363,7 @@ using WireTypes = ::testing::Types<body_pose_t, camera_frame_t, game_state_t, gr
                                    joint_command_t, joint_state_t, line_point_t, localization_t,
                                    object_percept_t, odometry_t, process_hello_t, sim_clock_t,
                                    stamped_channel_t, team_message_t, tick_ack_t, tick_t,
-                                   vision_percepts_t>;
+                                   tracked_ball_t, vision_percepts_t>;
 
 template <typename... Ts>
 std::set<std::string> TypeNames(::testing::Types<Ts...>) {
@@ -419,7 +436,7 @@ TEST(WireTypes, HashesAreDistinct) {
       line_point_t::getHash(),     localization_t::getHash(),   object_percept_t::getHash(),
       odometry_t::getHash(),       process_hello_t::getHash(),  sim_clock_t::getHash(),
       stamped_channel_t::getHash(), team_message_t::getHash(), tick_ack_t::getHash(),
-      tick_t::getHash(),           vision_percepts_t::getHash()};
+      tick_t::getHash(),           tracked_ball_t::getHash(),   vision_percepts_t::getHash()};
   EXPECT_EQ(hashes.size(), TypeNames(WireTypes{}).size());
 }
 

@@ -21,3 +21,9 @@ uchile_add_test(motion_detector_test
   SOURCES motion_detector_test.cc ../../uchilsim/render/test/lsan_suppressions.cc
   LABELS vision integration
   LIBS uchile_vision_frames)
+
+# The ball tracked through the Vision step while its colour cannot be seen (§2.5.3).
+uchile_add_test(ball_tracking_test
+  SOURCES ball_tracking_test.cc ../../uchilsim/render/test/lsan_suppressions.cc
+  LABELS vision integration
+  LIBS uchile_vision_frames)

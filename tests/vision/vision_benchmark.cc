@@ -49,13 +49,11 @@ Fixture& Frames() {
       for (auto& frame : f->frames[noisy]) scene.RandomFrame(rng, &frame);
       if (noisy == 1) {
         const ConfigPath config(root / "config", "", "");
-        const auto params = LoadParams<perception::Vision::Params>(config, "vision", nullptr);
+        const auto params = perception::Vision::LoadConfig(config, nullptr);
         f->kinematics = std::make_unique<RobotKinematics>(scene.kinematics());
         f->vision = std::make_unique<perception::Vision>(
-            params, perception::ColourTable::Load(root / "config" / params.colour_table),
-            LoadParams<perception::ObjectDetector::Params>(config, "object_detector", nullptr),
-            scene.model().camera, *f->kinematics,
-            LoadParams<perception::LineDetector::Params>(config, "line_detector", nullptr));
+            params, perception::ColourTable::Load(root / "config" / params.vision.colour_table),
+            scene.model().camera, *f->kinematics);
       }
     }
     return f;

@@ -170,12 +170,10 @@ Score ScoreFrames(int num_frames, unsigned long seed) {
   const std::filesystem::path root = UCHILE_SOURCE_ROOT;
   tools::VisionScene scene({root, "ERS-7", 4, true});
   const ConfigPath config(root / "config", "", "");
-  const auto params = LoadParams<perception::Vision::Params>(config, "vision", nullptr);
+  const auto params = perception::Vision::LoadConfig(config, nullptr);
   perception::Vision vision(
-      params, perception::ColourTable::Load(root / "config" / params.colour_table),
-      LoadParams<perception::ObjectDetector::Params>(config, "object_detector", nullptr),
-      scene.model().camera, scene.kinematics(),
-      LoadParams<perception::LineDetector::Params>(config, "line_detector", nullptr));
+      params, perception::ColourTable::Load(root / "config" / params.vision.colour_table),
+      scene.model().camera, scene.kinematics());
   perception::Vision::Output out;
   tools::VisionSceneFrame frame;
   std::mt19937_64 rng(seed);
@@ -259,7 +257,7 @@ Score ScoreFrames(int num_frames, unsigned long seed) {
   }
   s.Print();
   // The process's fallback body height is the standing height rendered here.
-  EXPECT_NEAR(params.default_body_height, frame.pose.body_height, 0.005)
+  EXPECT_NEAR(params.vision.default_body_height, frame.pose.body_height, 0.005)
       << "config/defaults/vision.yaml default_body_height";
   return s;
 }

@@ -105,12 +105,10 @@ int Run(int argc, char** argv) {
                &frame);
 
   const ConfigPath config(root / "config", "", "");
-  const auto params = LoadParams<perception::Vision::Params>(config, "vision", nullptr);
+  const auto params = perception::Vision::LoadConfig(config, nullptr);
   perception::Vision vision(
-      params, perception::ColourTable::Load(root / "config" / params.colour_table),
-      LoadParams<perception::ObjectDetector::Params>(config, "object_detector", nullptr),
-      scene.model().camera, scene.kinematics(),
-      LoadParams<perception::LineDetector::Params>(config, "line_detector", nullptr));
+      params, perception::ColourTable::Load(root / "config" / params.vision.colour_table),
+      scene.model().camera, scene.kinematics());
   perception::Vision::Output seen;
   vision.Update({&frame.image, frame.pose}, &seen);
 
