@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace uchile::perception {
 
@@ -11,6 +12,25 @@ namespace {
 constexpr std::uint8_t kMovedNow = 1;     // moved in this frame
 constexpr std::uint8_t kMovedLately = 2;  // moved within history_time
 constexpr std::uint8_t kVisited = 4;      // taken into a blob
+
+// Minimum and maximum of each pixel and its neighbours at +-1 along the rows
+// of a w x h plane (the first and last columns wrap: they are never looked up).
+void Range3(const std::uint8_t* __restrict in, int w, int h, std::uint8_t* __restrict lo,
+            std::uint8_t* __restrict hi) {
+  for (int at = 1; at < w * h - 1; ++at) {
+    lo[at] = std::min({in[at - 1], in[at], in[at + 1]});
+    hi[at] = std::max({in[at - 1], in[at], in[at + 1]});
+  }
+}
+
+// The same across rows: of the minima `lo` and maxima `hi` at +-w.
+void Range3Columns(const std::uint8_t* __restrict lo, const std::uint8_t* __restrict hi, int w, int h,
+                   std::uint8_t* __restrict out_lo, std::uint8_t* __restrict out_hi) {
+  for (int at = w; at < w * (h - 1); ++at) {
+    out_lo[at] = std::min({lo[at - w], lo[at], lo[at + w]});
+    out_hi[at] = std::max({hi[at - w], hi[at], hi[at + w]});
+  }
+}
 
 }  // namespace
 
@@ -24,8 +44,9 @@ MotionDetector::MotionDetector(const CameraSpec& camera, const Params& params) :
   columns_ = (camera.width_px + step - 1) / step;
   rows_ = (camera.height_px + step - 1) / step;
   const auto cells = static_cast<std::size_t>(columns_ * rows_);
-  background_.assign(static_cast<std::size_t>(camera.width_px * camera.height_px), 0);
-  next_background_.assign(background_.size(), 0);
+  for (auto* plane : {&background_min_, &background_max_, &row_min_, &row_max_}) {
+    plane->assign(static_cast<std::size_t>(camera.width_px * camera.height_px), 0);
+  }
   last_moved_.assign(cells, -1e9);
   moving_.assign(static_cast<std::size_t>((columns_ + 2) * (rows_ + 2)), 0);
   cell_row_.resize(moving_.size());
@@ -35,6 +56,7 @@ MotionDetector::MotionDetector(const CameraSpec& camera, const Params& params) :
     cell_column_[i] = static_cast<std::int16_t>(static_cast<int>(i) % (columns_ + 2) - 1);
   }
   stack_.assign(cells, 0);
+  nearest_.assign(static_cast<std::size_t>(columns_), -1);
 }
 
 // Where a pixel of this frame was in the last one, as a projective map of the
@@ -75,87 +97,68 @@ MotionDetector::Registration MotionDetector::Register(const Eigen::Isometry3d& X
 void MotionDetector::Update(const YuvImage& image, const Eigen::Isometry3d& X_OC, double time, Output* out) {
   const int step = std::max(params_.step, 1);
   const int w = image.width, h = image.height;
-  if (background_.size() != static_cast<std::size_t>(w * h)) {
-    background_.assign(static_cast<std::size_t>(w * h), 0);
-    next_background_.assign(background_.size(), 0);
+  const auto pixels = static_cast<std::size_t>(w * h);
+  if (background_min_.size() != pixels) {
+    for (auto* plane : {&background_min_, &background_max_, &row_min_, &row_max_}) plane->assign(pixels, 0);
     has_background_ = false;
   }
-  const Registration reg = Register(X_OC);
-  // The registration in float, both maps side by side: coefficient k of row r
-  // of map m is M[m][r][k], applied to (x, y, 1).
-  float M[2][3][3];
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) {
-      M[0][r][k] = static_cast<float>(reg.sky(r, k));
-      M[1][r][k] = static_cast<float>(reg.ground(r, k));
-    }
-  }
-  const float down_x = static_cast<float>(reg.ray_z.x()), down_y = static_cast<float>(reg.ray_z.y()),
-              down_1 = static_cast<float>(reg.ray_z.z());
-  const float u_max = static_cast<float>(w - 2), v_max = static_cast<float>(h - 2);
-  const float* background = background_.data();
-  // Where pixel (x, y) was in the last frame: the bilinear sample of the
-  // background there and its nearest background pixel; false when it was out of view.
-  auto sample = [&](int x, int y, float* value, const float** nearest) {
-    const float fx = static_cast<float>(x), fy = static_cast<float>(y);
-    const int m = reg.has_ground && down_x * fx + down_y * fy + down_1 < 0;
-    const float hz = M[m][2][0] * fx + M[m][2][1] * fy + M[m][2][2];
-    if (!(hz > 1e-9f)) return false;
-    const float inv = 1 / hz;
-    const float u = (M[m][0][0] * fx + M[m][0][1] * fy + M[m][0][2]) * inv;
-    const float v = (M[m][1][0] * fx + M[m][1][1] * fy + M[m][1][2]) * inv;
-    if (!(u >= 1 && v >= 1 && u <= u_max && v <= v_max)) return false;
-    const int x0 = static_cast<int>(u), y0 = static_cast<int>(v);
-    const float fu = u - static_cast<float>(x0), fv = v - static_cast<float>(y0);
-    const float* p = background + y0 * w + x0;
-    *value = (1 - fv) * ((1 - fu) * p[0] + fu * p[1]) + fv * ((1 - fu) * p[w] + fu * p[w + 1]);
-    *nearest = p + (fv >= 0.5f) * w + (fu >= 0.5f);
-    return true;
-  };
-
-  // Background subtraction on the grid: a cell moves when its luma is outside
-  // the range of the 3 x 3 background pixels around where it was (so that an
-  // edge shifted by a pixel's misregistration or aliasing is not motion).
-  const float threshold = static_cast<float>(params_.threshold);
   if (has_background_) {
+    // Background subtraction on the grid, each cell against the range around
+    // the background pixel nearest to where it was.
+    const Registration reg = Register(X_OC);
+    // The registration in float, both maps side by side: coefficient k of row
+    // r of map m is M[m][r][k], applied to (x, y, 1).
+    float M[2][3][3];
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) {
+        M[0][r][k] = static_cast<float>(reg.sky(r, k));
+        M[1][r][k] = static_cast<float>(reg.ground(r, k));
+      }
+    }
+    const float down_x = static_cast<float>(reg.ray_z.x()), down_y = static_cast<float>(reg.ray_z.y()),
+                down_1 = static_cast<float>(reg.ray_z.z());
+    const bool has_ground = reg.has_ground;
+    // Nearest pixels in [1, w - 2] x [1, h - 2], where the 3 x 3 range is whole.
+    const float u_low = 0.5f, u_high = static_cast<float>(w) - 1.5f;
+    const float v_low = 0.5f, v_high = static_cast<float>(h) - 1.5f;
+    const int threshold = params_.threshold;
+    const std::uint8_t* low = background_min_.data();
+    const std::uint8_t* high = background_max_.data();
+    int* const nearest = nearest_.data();
     for (int r = 0; r < rows_; ++r) {
-      const int y = r * step;
-      const std::uint8_t* row = &image.y[image.Index(0, y)];
+      const float fy = static_cast<float>(r * step);
+      // Where the row's cells were (the background pixel nearest, or -1 out of
+      // the last view): plain arithmetic and selects, which the compiler vectorises.
+      float row[2][3];  // per map: the row's constant terms
+      for (int m = 0; m < 2; ++m) {
+        for (int k = 0; k < 3; ++k) row[m][k] = M[m][k][1] * fy + M[m][k][2];
+      }
+      const float down_row = down_y * fy + down_1;
+      for (int c = 0; c < columns_; ++c) {
+        const float fx = static_cast<float>(c * step);
+        const bool ground = has_ground && down_x * fx + down_row < 0;
+        const float hx = ground ? M[1][0][0] * fx + row[1][0] : M[0][0][0] * fx + row[0][0];
+        const float hy = ground ? M[1][1][0] * fx + row[1][1] : M[0][1][0] * fx + row[0][1];
+        const float hz = ground ? M[1][2][0] * fx + row[1][2] : M[0][2][0] * fx + row[0][2];
+        const float inv = 1 / std::max(hz, 1e-9f);
+        const float u = hx * inv, v = hy * inv;
+        const bool seen = hz > 1e-9f && u >= u_low && v >= v_low && u < u_high && v < v_high;
+        const int pixel = static_cast<int>(seen ? v + 0.5f : 0.0f) * w + static_cast<int>(seen ? u + 0.5f : 0.0f);
+        nearest[c] = seen ? pixel : -1;
+      }
+      const std::uint8_t* luma = &image.y[image.Index(0, r * step)];
       double* moved = &last_moved_[static_cast<std::size_t>(r * columns_)];
       for (int c = 0; c < columns_; ++c) {
-        const int x = c * step;
-        float before;
-        const float* n;
-        if (!sample(x, y, &before, &n)) continue;
-        float low = before, high = before;
-        for (const int dy : {-w, 0, w}) {
-          low = std::min({low, n[dy - 1], n[dy], n[dy + 1]});
-          high = std::max({high, n[dy - 1], n[dy], n[dy + 1]});
-        }
-        const float luma = row[x];
-        if (luma > high + threshold || luma < low - threshold) moved[c] = time;
+        if (nearest[c] < 0) continue;
+        const int Y = luma[c * step];
+        const bool moves = (Y > high[nearest[c]] + threshold) | (Y < low[nearest[c]] - threshold);
+        moved[c] = moves ? time : moved[c];  // a select: whether noise crosses the threshold is unpredictable
       }
     }
   }
-  // The next background: this frame itself at rate 1; else every pixel's
-  // registered background moved towards it (a pixel new to the view starts as itself).
-  const float rate = static_cast<float>(std::clamp(params_.background_rate, 0.0, 1.0));
-  if (rate < 1 && has_background_) {
-    for (int y = 0; y < h; ++y) {
-      const std::uint8_t* row = &image.y[image.Index(0, y)];
-      float* next = &next_background_[static_cast<std::size_t>(y * w)];
-      for (int x = 0; x < w; ++x) {
-        const float luma = row[x];
-        float before = luma;
-        const float* n;
-        sample(x, y, &before, &n);
-        next[x] = before + rate * (luma - before);
-      }
-    }
-    std::swap(background_, next_background_);
-  } else {
-    std::copy(image.y.begin(), image.y.end(), background_.begin());
-  }
+  // This frame becomes the background: its 3 x 3 minimum and maximum, by rows then columns.
+  Range3(image.y.data(), w, h, row_min_.data(), row_max_.data());
+  Range3Columns(row_min_.data(), row_max_.data(), w, h, background_min_.data(), background_max_.data());
   X_OC_last_ = X_OC;
   has_background_ = true;
 
@@ -180,8 +183,13 @@ void MotionDetector::Update(const YuvImage& image, const Eigen::Isometry3d& X_OC
   // in this frame when it has any (a moving ball's two crescents): the
   // history's trail would drag the centre behind.
   const int neighbours[8] = {-stride - 1, -stride, -stride + 1, -1, 1, stride - 1, stride, stride + 1};
-  auto unvisited = [&](std::size_t cell) { return moving_[cell] != 0 && !(moving_[cell] & kVisited); };
-  for (int seed = stride; moving_cells > 0 && seed < stride * (rows_ + 1); ++seed) {
+  std::uint8_t* const grid = moving_.data();
+  auto unvisited = [grid](std::size_t cell) { return grid[cell] != 0 && !(grid[cell] & kVisited); };
+  const int end = moving_cells > 0 ? stride * (rows_ + 1) : stride;
+  for (int seed = stride; seed < end; ++seed) {
+    // Still cells, eight at a time.
+    std::uint64_t eight;
+    while (seed + 8 <= end && (std::memcpy(&eight, grid + seed, 8), eight == 0)) seed += 8;
     if (!unvisited(static_cast<std::size_t>(seed))) continue;
     Blob blob;
     blob.left = blob.top = 1 << 30;
@@ -189,14 +197,14 @@ void MotionDetector::Update(const YuvImage& image, const Eigen::Isometry3d& X_OC
     long su = 0, sv = 0, now_su = 0, now_sv = 0;
     int now = 0, top = 0;
     stack_[static_cast<std::size_t>(top++)] = seed;
-    moving_[static_cast<std::size_t>(seed)] |= kVisited;
+    grid[seed] |= kVisited;
     while (top > 0) {
       const auto cell = static_cast<std::size_t>(stack_[static_cast<std::size_t>(--top)]);
       const int r = cell_row_[cell], c = cell_column_[cell];
       ++blob.cells;
       su += c;
       sv += r;
-      if (moving_[cell] & kMovedNow) {
+      if (grid[cell] & kMovedNow) {
         ++now;
         now_su += c;
         now_sv += r;
@@ -208,7 +216,7 @@ void MotionDetector::Update(const YuvImage& image, const Eigen::Isometry3d& X_OC
       for (const int d : neighbours) {
         const std::size_t n = cell + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(d));
         if (!unvisited(n)) continue;
-        moving_[n] |= kVisited;
+        grid[n] |= kVisited;
         stack_[static_cast<std::size_t>(top++)] = static_cast<int>(n);
       }
     }
@@ -236,14 +244,10 @@ void MotionDetector::Update(const YuvImage& image, const Eigen::Isometry3d& X_OC
 
 void ReadParams(ParamReader& reader, MotionDetector::Params* params) {
   reader.Read("threshold", &params->threshold);
-  reader.Read("background_rate", &params->background_rate);
   reader.Read("history_time", &params->history_time);
   reader.Read("min_pixels", &params->min_pixels);
   reader.Read("step", &params->step);
   if (params->threshold < 1 || params->threshold > 255) throw ConfigError(reader.Where("threshold") + ": 1..255");
-  if (!(params->background_rate > 0 && params->background_rate <= 1)) {
-    throw ConfigError(reader.Where("background_rate") + ": must be in (0, 1]");
-  }
   if (!(params->history_time >= 0)) throw ConfigError(reader.Where("history_time") + ": must not be negative [s]");
   if (params->step < 1 || params->step > 8) throw ConfigError(reader.Where("step") + ": 1..8");
 }

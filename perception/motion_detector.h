@@ -6,22 +6,23 @@
 // ground, or as a direction when it points above the horizon, and looked up in
 // the previous frame's camera, so a still scene stays still while the head
 // moves. (Things standing above the ground, metres away, are treated as far.)
-// On the stabilised background,
-// the two classic analyses:
-//   background subtraction [4]: a pixel moves when |Y - B| > threshold, with
-//     B a running average of the stabilised frames;
+// On the stabilised background, the two classic analyses:
+//   background subtraction [4]: a pixel moves when its luma Y is outside
+//     [B_min - threshold, B_max + threshold], with B_min, B_max the range of
+//     the 3 x 3 background pixels around where it was (an edge shifted by a
+//     pixel's misregistration or aliasing is not motion);
 //   motion history [5]: the time each pixel last moved, kept for history_time,
 //     so that a moving object leaves a short trail instead of flickering;
 // then the moving cells' 8-connected blobs, largest first. Vision hands the
 // blobs to the ball tracker (perception/ball_tracker.h), the Kalman filter
 // that bridges frames without a detection and picks among double detections.
 //
-// The background is kept per pixel and sampled bilinearly; motion is looked
-// for on every `step`-th pixel of every `step`-th row. The registration is a
-// projective map of the pixel (one for rays that meet the ground, one for rays
-// above the horizon), so it costs a few multiplications per pixel; at
-// background_rate 1 (the background is the last frame) only the grid is
-// registered. Cost: about 40 us per 208x160 frame at step 2 (vision_benchmark).
+// The background is the last frame (docs/decisions/0008-motion-background.md:
+// a running average would need every pixel registered every frame), kept with
+// its 3 x 3 minimum and maximum images. Motion is looked for on every
+// `step`-th pixel of every `step`-th row; the registration is a projective map
+// of the pixel (one for rays that meet the ground, one for rays above the
+// horizon), a few multiplications per cell.
 // Allocation: none after construction.
 
 #include <Eigen/Geometry>
@@ -38,11 +39,10 @@ namespace uchile::perception {
 class MotionDetector {
  public:
   struct Params {
-    int threshold = 15;            ///< [Y levels] a pixel moves above this difference
-    double background_rate = 1.0;  ///< weight of the new frame in the running background, (0, 1]
-    double history_time = 0.07;    ///< [s] how long a pixel that moved counts as moving
-    int min_pixels = 4;            ///< [grid cells] smaller blobs are noise
-    int step = 2;                  ///< [px] grid spacing
+    int threshold = 15;          ///< [Y levels] beyond the background's 3 x 3 range
+    double history_time = 0.07;  ///< [s] how long a pixel that moved counts as moving
+    int min_pixels = 4;          ///< [grid cells] smaller blobs are noise
+    int step = 2;                ///< [px] grid spacing
   };
 
   struct Blob {
@@ -74,11 +74,13 @@ class MotionDetector {
   Params params_;
   double fx_, fy_, cx_, cy_;
   int columns_, rows_;
-  std::vector<float> background_, next_background_;  // per pixel, in the last frame's camera
+  // The last frame's 3 x 3 minimum and maximum luma images, per pixel.
+  std::vector<std::uint8_t> background_min_, background_max_, row_min_, row_max_;
   std::vector<double> last_moved_;                    // [s] per grid cell
   std::vector<std::uint8_t> moving_;                  // per grid cell, with a border of still cells
   std::vector<std::int16_t> cell_row_, cell_column_;  // of each cell of moving_
   std::vector<int> stack_;                            // blob search
+  std::vector<int> nearest_;                          // per cell of a grid row
   Eigen::Isometry3d X_OC_last_ = Eigen::Isometry3d::Identity();
   bool has_background_ = false;
 };

@@ -49,6 +49,7 @@ void Vision::Update(const Inputs& in, Output* out) {
   // The ball's candidates: the colour ball, then the moving blobs on the
   // ground plane at the ball's height (report §2.5.3).
   const double radius = config_.objects.ball.radius;
+  const int motion_step = config_.motion.step;
   int n = 0;
   for (int i = 0; i < out->objects.num_objects; ++i) {
     const ObjectPercept& o = out->objects.objects[i];
@@ -57,12 +58,21 @@ void Vision::Update(const Inputs& in, Output* out) {
     candidates_[n++] = {o.p_R.head<2>(), sigma, BallTracker::Source::kColour};
     break;
   }
+  const Params::MotionCandidate& mc = config_.vision.motion_candidate;
   for (int i = 0; i < out->motion.num_blobs; ++i) {
     const MotionDetector::Blob& blob = out->motion.blobs[static_cast<std::size_t>(i)];
     const auto p = camera_.IntersectPlane(blob.u + 0.5, blob.v + 0.5, radius);
     if (!p) continue;
-    const double sigma = std::max(0.05, config_.vision.motion_candidate_sigma * p->head<2>().norm());
-    candidates_[n++] = {p->head<2>(), sigma, BallTracker::Source::kMotion};
+    const double range = (*p - camera_.X_RC().translation()).norm();
+    const double diameter_px = 2 * radius * camera_.fx() / range;
+    const double width = blob.right - blob.left + motion_step, height = blob.bottom - blob.top + motion_step;
+    if (std::min(width, height) < mc.min_size * diameter_px ||
+        std::max(width, height) > mc.max_size * diameter_px) {
+      continue;  // not the size of a ball there
+    }
+    const double distance = p->head<2>().norm();
+    candidates_[n++] = {p->head<2>(), distance * mc.across_sigma_px / camera_.fx(), BallTracker::Source::kMotion,
+                        std::max(0.05, mc.radial_sigma * distance)};
   }
 
   // The robot's motion since the last frame, in the last frame's R.
@@ -87,12 +97,19 @@ void Vision::Update(const Inputs& in, Output* out) {
 void ReadParams(ParamReader& reader, Vision::Params* params) {
   reader.Read("colour_table", &params->colour_table);
   reader.Read("default_body_height", &params->default_body_height);
-  reader.Read("motion_candidate_sigma", &params->motion_candidate_sigma);
+  ParamReader& mc = reader.Child("motion_candidate");
+  mc.Read("across_sigma_px", &params->motion_candidate.across_sigma_px);
+  mc.Read("radial_sigma", &params->motion_candidate.radial_sigma);
+  mc.Read("min_size", &params->motion_candidate.min_size);
+  mc.Read("max_size", &params->motion_candidate.max_size);
   if (!(params->default_body_height > 0 && params->default_body_height < 1)) {
     throw ConfigError(reader.Where("default_body_height") + ": expected 0..1 m");
   }
-  if (!(params->motion_candidate_sigma > 0)) {
-    throw ConfigError(reader.Where("motion_candidate_sigma") + ": must be > 0 [m per m]");
+  for (const auto& [key, value] : {std::pair{"across_sigma_px", params->motion_candidate.across_sigma_px},
+                                    std::pair{"radial_sigma", params->motion_candidate.radial_sigma},
+                                    std::pair{"min_size", params->motion_candidate.min_size},
+                                    std::pair{"max_size", params->motion_candidate.max_size}}) {
+    if (!(value > 0)) throw ConfigError(mc.Where(key) + ": must be > 0");
   }
 }
 

@@ -43,9 +43,16 @@ class Vision {
     /// [m] B's height above the ground used when odometry reports 0 (the
     /// ERS-7 standing in the engine's safe posture).
     double default_body_height = 0.144;
-    /// [m per m of distance], at least 5 cm: the position error of a moving
-    /// blob's centre taken as the ball (the blob is the ball's crescents).
-    double motion_candidate_sigma = 0.1;
+    /// A moving blob as a ball candidate: its box must be a ball's size at
+    /// the distance its centre projects to, and that position is good across
+    /// the line of sight (the blob's azimuth) but poor along it (a ball's
+    /// shaded lower half hardly differs from the carpet in luma).
+    struct MotionCandidate {
+      double across_sigma_px = 2.0;  ///< [px] of the blob centre, across the line of sight
+      double radial_sigma = 0.25;    ///< [m per m of distance] along it
+      double min_size = 0.4;         ///< box width and height, of the ball's image diameter there
+      double max_size = 4.0;         ///< box width and height, of the ball's image diameter there
+    } motion_candidate;
   };
   /// Every module's parameters.
   struct Config {

@@ -79,11 +79,6 @@ Trace RollBallPast(Blindness blindness) {
                 : out.ball_source == BallTracker::Source::kColour ? "colour"
                                                                   : "motion",
                 error, out.ball.frames_coasted);
-    for (int i = 0; i < out.motion.num_blobs; ++i) {
-      const auto& b = out.motion.blobs[static_cast<std::size_t>(i)];
-      const auto p = vision.camera().IntersectPlane(b.u + 0.5, b.v + 0.5, 0.042);
-      std::printf("   blob %d cells, box %d..%d x %d..%d, at %.2f %.2f (truth %.2f %.2f)\n", b.cells, b.left, b.right, b.top, b.bottom, p ? p->x() : -1, p ? p->y() : -1, truth_R.x(), truth_R.y());
-    }
     if (!out.ball.tracked) trace.lost = true;
     trace.worst_error = std::max(trace.worst_error, error);
     if (blind) {

@@ -7,6 +7,10 @@
 //   BM_PerceptionStep        the whole Vision::Update: the above, objects and projections
 //   BM_InterleavedRatio      the three alternated frame by frame (robust to other load):
 //                            medians of each and of the per-frame ratio of the first two
+//   BM_PerceptionSequence    the whole step on consecutive noisy frames of a robot that
+//                            walks and turns with its head scanning while a ball rolls
+//                            (the random poses above are each unrelated to the last, the
+//                            worst case for the motion detector: everything moves)
 // At the end it prints the ratios (goal <= 1.6) and the median of the whole
 // step (goal < 200 us). Run:
 //   build/default/bin/vision_benchmark --benchmark_repetitions=9
@@ -31,11 +35,18 @@ namespace {
 using namespace uchile;
 
 constexpr int kFrames = 24;
+constexpr int kSequenceFrames = 48;
 
 struct Fixture {
   std::vector<tools::VisionSceneFrame> frames[2];  // clean, noisy
+  std::vector<tools::VisionSceneFrame> sequence;   // noisy, consecutive
+  std::vector<Eigen::Vector3d> sequence_odometry;  // (x, y, yaw) of R in F
   std::unique_ptr<RobotKinematics> kinematics;
   std::unique_ptr<perception::Vision> vision;
+  long calls = 0;  // frames given to vision, for their exposure times (31.25 fps)
+  perception::Vision::Inputs Inputs(const tools::VisionSceneFrame& frame) {
+    return {&frame.image, frame.pose, 0.032 * static_cast<double>(calls++), {0, 0, 0}};
+  }
 };
 
 Fixture& Frames() {
@@ -48,6 +59,20 @@ Fixture& Frames() {
       f->frames[noisy].resize(kFrames);
       for (auto& frame : f->frames[noisy]) scene.RandomFrame(rng, &frame);
       if (noisy == 1) {
+        // 1.5 s of a walk: 0.2 m/s forward turning at 0.3 rad/s, the head
+        // panning +-0.6 rad, a ball rolling across at 0.6 m/s.
+        scene.PlaceOthers({{0.9, 0.5, 3.0}, {1.6, -0.4, 2.0}, {2.4, 0.6, -2.5}, {-1.0, 1.2, 0.5}});
+        for (int k = 0; k < kSequenceFrames; ++k) {
+          const double t = 0.032 * k, yaw = 0.3 * t;
+          const Eigen::Vector3d pose(-0.5 + 0.2 * t * std::cos(yaw), 0.2 * t * std::sin(yaw), yaw);
+          Eigen::Isometry3d X_FR = Eigen::Isometry3d::Identity();
+          X_FR.translation() = Eigen::Vector3d(pose.x(), pose.y(), 0);
+          X_FR.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+          const Eigen::Vector3d ball(0.5, 0.5 - 0.6 * t, scene.field().ball_radius);
+          f->sequence.emplace_back();
+          scene.Render(X_FR, {-0.4, 0.6 * std::sin(1.5 * t), 0.1}, 0.01, 0.02, ball, rng, &f->sequence.back());
+          f->sequence_odometry.push_back(pose);
+        }
         const ConfigPath config(root / "config", "", "");
         const auto params = perception::Vision::LoadConfig(config, nullptr);
         f->kinematics = std::make_unique<RobotKinematics>(scene.kinematics());
@@ -101,10 +126,25 @@ void BM_PerceptionStep(benchmark::State& state) {
   perception::Vision::Output out;
   std::size_t i = 0;
   for (auto _ : state) {
-    f.vision->Update({&frames[i].image, frames[i].pose}, &out);
+    f.vision->Update(f.Inputs(frames[i]), &out);
     benchmark::DoNotOptimize(out.objects.num_objects);
     benchmark::ClobberMemory();
     i = (i + 1) % frames.size();
+  }
+}
+
+void BM_PerceptionSequence(benchmark::State& state) {
+  Fixture& f = Frames();
+  perception::Vision::Output out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    // Once a lap the camera jumps back to the start: one frame unregistered in 48.
+    perception::Vision::Inputs in = f.Inputs(f.sequence[i]);
+    in.odometry = f.sequence_odometry[i];
+    f.vision->Update(in, &out);
+    benchmark::DoNotOptimize(out.ball.p_R);
+    benchmark::ClobberMemory();
+    i = (i + 1) % f.sequence.size();
   }
 }
 
@@ -133,7 +173,7 @@ void BM_InterleavedRatio(benchmark::State& state) {
     benchmark::DoNotOptimize(full.regions.data());
     benchmark::ClobberMemory();
     const auto t2 = Clock::now();
-    f.vision->Update({&frames[i].image, frames[i].pose}, &step);
+    f.vision->Update(f.Inputs(frames[i]), &step);
     benchmark::DoNotOptimize(step.objects.num_objects);
     benchmark::ClobberMemory();
     const auto t3 = Clock::now();
@@ -169,6 +209,7 @@ BENCHMARK(BM_InterleavedRatio)
 BENCHMARK(BM_LookupTablePass)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SegmentRunsRegions)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PerceptionStep)->ArgName("noisy")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PerceptionSequence)->Unit(benchmark::kMicrosecond);
 
 // Keeps the median (or the only) real time of every benchmark for the summary.
 class SummaryReporter : public benchmark::ConsoleReporter {
@@ -216,6 +257,12 @@ class SummaryReporter : public benchmark::ConsoleReporter {
           "(%.2fx the bare pass, goal <= 1.6x), whole perception step %.1f us (goal < 200 us)\n",
           noise[0] == '1' ? "noisy" : "clean", lut->second, seg->second, seg->second / lut->second,
           step->second);
+    }
+    if (const auto it = median_.find("BM_PerceptionSequence"); it != median_.end()) {
+      std::printf(
+          "consecutive noisy frames (walking, turning, head scanning, ball rolling): whole "
+          "perception step %.1f us (goal < 200 us)\n",
+          it->second);
     }
   }
 
