@@ -91,6 +91,7 @@ void FillLines(const perception::LineDetector::Output& found,
     m.line_class = static_cast<std::int8_t>(p.line_class);
     m.alpha = static_cast<float>(p.alpha);
     m.beta = static_cast<float>(p.beta);
+    m.confidence = static_cast<float>(p.confidence);
   }
 }
 

@@ -155,7 +155,10 @@ void LineDetector::Update(const YuvImage& image, const std::uint8_t* segmented,
     }
   }
   for (int a = 0; a < num_candidates_; ++a) {
-    if (candidates_[a].votes >= params_.min_votes) out->points[out->num_points++] = candidates_[a];
+    LinePoint& point = candidates_[a];
+    if (point.votes < params_.min_votes) continue;
+    point.confidence = static_cast<double>(point.votes) / (point.votes + std::max(params_.min_votes, 1));
+    out->points[out->num_points++] = point;
   }
 }
 

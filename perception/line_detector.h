@@ -42,6 +42,9 @@ struct LinePoint {
   Eigen::Vector3d p_R = Eigen::Vector3d::Zero();  ///< [m] on the field plane (z = 0) in R
   double gradient_angle = 0;  ///< [rad] image direction of the Y gradient, 0..pi
   int votes = 0;
+  /// 0..1, from the votes: votes / (votes + min_votes), so 0.5 for a point
+  /// that just passed verification and towards 1 for a well-supported one.
+  double confidence = 0;
 };
 
 class LineDetector {

@@ -153,6 +153,7 @@ line_point_t Sample<line_point_t>() {
   m.line_class = line_point_t::LINE_SKYBLUE_GOAL;
   m.alpha = 0.3f;
   m.beta = 0.6f;
+  m.confidence = 0.75f;
   return m;
 }
 
