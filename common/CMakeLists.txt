@@ -7,6 +7,7 @@ endif()
 
 add_library(uchile_common
   config.cc
+  field.cc
   joints.cc
   kinematics.cc
   robot_model.cc
