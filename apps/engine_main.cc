@@ -2,7 +2,8 @@
 // Reads the joint state, estimates the body's inclination, asks the motion
 // engine for the frame's joint references (the requests come from the motion
 // script until strategy makes them) and publishes the joint command and the
-// odometry with the inclination.
+// odometry with the inclination; several times a second it tells its
+// teammates where it and the ball are (team_message_t).
 
 #include "apps/process_setup.h"
 #include "common/kinematics.h"
@@ -10,13 +11,35 @@
 #include "motion/motion_engine.h"
 #include "motion/motion_script.h"
 #include "platform/message_checks.h"
+#include "strategy/team_talk.h"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
+#include "uchile_msgs/team_message_t.hpp"
 #include "uchile_msgs/vision_percepts_t.hpp"
 
 namespace {
 
 using namespace uchile;
+
+// What the robot knows, for its teammates (role and strategy state come with strategy).
+void FillTeamMessage(const std::string& robot, const uchile_msgs::localization_t& belief, double time,
+                     std::int32_t sequence, uchile_msgs::team_message_t* m) {
+  m->team = robot.rfind("blue", 0) == 0 ? uchile_msgs::team_message_t::TEAM_BLUE : uchile_msgs::team_message_t::TEAM_RED;
+  m->player = static_cast<std::int8_t>(robot.back() - '0');
+  m->sequence = sequence;
+  m->x = belief.x;
+  m->y = belief.y;
+  m->theta = belief.theta;
+  m->pose_dispersion = belief.pose_dispersion;
+  m->ball_x = belief.ball_x;
+  m->ball_y = belief.ball_y;
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) m->ball_covariance[r][c] = belief.ball_covariance[r][c];
+  }
+  m->ball_age = belief.ball_last_seen_utime > 0 ? std::max(0.0, time - static_cast<double>(belief.ball_last_seen_utime) * 1e-6)
+                                                : 1e6;
+  m->role = uchile_msgs::team_message_t::ROLE_NONE;
+}
 
 int EngineMain(int argc, char** argv) {
   apps::ProcessContext process(
@@ -38,6 +61,7 @@ int EngineMain(int argc, char** argv) {
   motion::MotionEngine motion(model, kinematics, process.Load<motion::MotionEngine::Params>("motion_engine"),
                               process.options().config_dir);
   motion::MotionScript script(process.Load<motion::MotionScript::Params>("motion_script"));
+  strategy::TeamTalk team_talk(process.Load<strategy::TeamTalk::Params>("team_talk"));
   script.Bind(motion.library(), "motion_script");
   process.Log("gait " + motion.gait().source + ", " + std::to_string(motion.library().all().size()) +
               " itineraries");
@@ -57,6 +81,8 @@ int EngineMain(int argc, char** argv) {
   command.led.assign(model.leds.size(), 0.0f);
   uchile_msgs::odometry_t odometry{};
   uchile_msgs::localization_t belief{};  // what strategy will read
+  belief.ball_covariance[0][0] = belief.ball_covariance[1][1] = 1e6;  // nothing known yet
+  uchile_msgs::team_message_t team_message{};
 
   platform::SensorReadings sensors;
   while (process.robot().Read(&sensors) == platform::RobotInterface::ReadStatus::kTick) {
@@ -108,6 +134,11 @@ int EngineMain(int argc, char** argv) {
     odometry.body_pitch = static_cast<float>(body.pitch);
     odometry.body_height = static_cast<float>(references.body_height);
     runtime.Publish(process.channels().odometry, odometry);
+    if (team_talk.Due(time)) {
+      team_message.utime = sensors.utime;
+      FillTeamMessage(process.options().robot, belief, time, team_talk.sequence(), &team_message);
+      runtime.Publish(process.channels().team_out, team_message);
+    }
     process.robot().EndTick();
   }
   process.Log("end of run after " + std::to_string(runtime.ticks_served()) + " ticks");

@@ -1,20 +1,29 @@
 // The perceptual process: vision + localization, one tick per camera frame.
-// Reads the camera frame (with the camera pose at exposure) and the engine's
-// odometry, and publishes the frame's percepts and the localization estimate.
-// Vision (perception/vision.h) runs on every frame: objects with distances and
-// azimuths; line points join with the visual sonar. The EKF/MCL join in their
-// issue; until then localization is dead reckoning.
+// Reads the camera frame (with the camera pose at exposure), the engine's
+// odometry, the game state (which goal the team defends) and the teammates'
+// messages, and publishes the frame's percepts and the localization estimate.
+// Vision (perception/vision.h) and localization (localization/localization.h,
+// in the field's frame F) run on every frame; the estimate goes out in the
+// team's frame W.
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
+#include <functional>
+#include <random>
+#include <span>
 
 #include "apps/process_setup.h"
 #include "common/kinematics.h"
-#include "localization/odometry_localizer.h"
+#include "common/field.h"
+#include "localization/localization.h"
 #include "perception/vision.h"
 #include "platform/message_checks.h"
+#include "uchile_msgs/game_state_t.hpp"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
+#include "uchile_msgs/team_inbox_t.hpp"
 #include "uchile_msgs/vision_percepts_t.hpp"
 
 namespace {
@@ -32,6 +41,10 @@ static_assert(static_cast<int>(perception::ObjectKind::kBall) ==
                   static_cast<int>(perception::ObjectKind::kRobotBlue) ==
                       uchile_msgs::object_percept_t::KIND_ROBOT_BLUE,
               "perception::ObjectKind follows object_percept_t's KIND_ constants");
+static_assert(static_cast<int>(perception::ObjectKind::kBeaconPinkOverYellow) ==
+                      static_cast<int>(Landmark::kBeaconPinkOverYellow) &&
+                  static_cast<int>(perception::ObjectKind::kGoalSkyblue) == static_cast<int>(Landmark::kGoalSkyblue),
+              "perception::ObjectKind's beacons and goals are common/field.h's Landmark");
 
 // The colour table named by vision.yaml: relative to the --config folder, or,
 // when that folder has no such file, to the project's config/ (where the
@@ -111,6 +124,65 @@ void FillBall(const perception::Vision::Output& seen, uchile_msgs::tracked_ball_
   m->confidence = static_cast<float>(ball.confidence);
 }
 
+// What localization takes from vision: the beacons and goals, and the colour ball.
+int LandmarksOf(const perception::ObjectDetector::Output& found,
+                std::array<localization::LandmarkPercept, perception::ObjectDetector::kMaxObjects>* landmarks,
+                localization::BallObservation* ball, bool* ball_seen) {
+  int n = 0;
+  *ball_seen = false;
+  for (int i = 0; i < found.num_objects; ++i) {
+    const perception::ObjectPercept& o = found.objects[i];
+    if (o.kind == perception::ObjectKind::kBall) {
+      *ball = {o.distance, o.azimuth, o.wholly_in_image};
+      *ball_seen = o.distance > 0;
+      continue;
+    }
+    if (o.kind < perception::ObjectKind::kBeaconPinkOverYellow || o.kind > perception::ObjectKind::kGoalSkyblue) continue;
+    if (!(o.distance > 0)) continue;  // a goal seen above the horizon has no distance
+    (*landmarks)[static_cast<std::size_t>(n++)] = {static_cast<Landmark>(o.kind), o.distance, o.azimuth,
+                                                   o.wholly_in_image};
+  }
+  return n;
+}
+
+// The teammates' ball estimates of an inbox, in F; older than `now` by their age.
+int TeammatesOf(const uchile_msgs::team_inbox_t& inbox, int team, int player, double now, const TeamFrame& frame,
+                std::array<localization::TeammateBall, 3>* teammates) {
+  int n = 0;
+  for (const auto& m : inbox.messages) {
+    if (m.team != team || m.player == player || n == static_cast<int>(teammates->size())) continue;
+    if (!(m.ball_covariance[0][0] < 1e5)) continue;  // the sender does not know where the ball is
+    localization::TeammateBall& t = (*teammates)[static_cast<std::size_t>(n++)];
+    t.p_W = frame.Map(Eigen::Vector2d(m.ball_x, m.ball_y));  // W to F
+    t.covariance << m.ball_covariance[0][0], m.ball_covariance[0][1], m.ball_covariance[1][0],
+        m.ball_covariance[1][1];
+    t.age = std::max(0.0, now - static_cast<double>(m.utime) * 1e-6) + m.ball_age;
+  }
+  return n;
+}
+
+void FillBelief(const localization::Localization::Output& estimate, const TeamFrame& frame,
+                uchile_msgs::localization_t* belief) {
+  const Eigen::Vector2d p = frame.Map(Eigen::Vector2d(estimate.pose.x, estimate.pose.y));
+  belief->x = p.x();
+  belief->y = p.y();
+  belief->theta = localization::WrapAngle(frame.MapHeading(estimate.pose.theta));
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) belief->pose_covariance[r][c] = estimate.covariance(r, c);
+  }
+  belief->pose_dispersion = estimate.dispersion;
+  const Eigen::Vector2d ball = frame.Map(estimate.ball), velocity = frame.Map(estimate.ball_velocity);
+  belief->ball_x = ball.x();
+  belief->ball_y = ball.y();
+  belief->ball_vx = velocity.x();
+  belief->ball_vy = velocity.y();
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) belief->ball_covariance[r][c] = estimate.ball_covariance(r, c);
+  }
+  belief->ball_last_seen_utime =
+      estimate.ball_last_seen < 0 ? 0 : static_cast<std::int64_t>(std::llround(estimate.ball_last_seen * 1e6));
+}
+
 int PerceptualMain(int argc, char** argv) {
   apps::ProcessContext process(
       apps::ParseProcessOptions(
@@ -122,66 +194,93 @@ int PerceptualMain(int argc, char** argv) {
   auto& runtime = process.runtime();
   auto& odometry = process.bus().Subscribe<uchile_msgs::odometry_t>(process.channels().odometry, 8,
                                                                     platform::CheckOdometry);
+  auto& game_state = process.bus().Subscribe<uchile_msgs::game_state_t>(std::string(platform::kGameStateChannel), 8,
+                                                                        platform::CheckGameState);
+  auto& team_in = process.bus().Subscribe<uchile_msgs::team_inbox_t>(process.channels().team_in, 8,
+                                                                     platform::CheckTeamInbox);
 
-  localization::OdometryLocalizer localizer(
-      process.Load<localization::OdometryLocalizer::Params>("odometry_localizer"));
   const auto vision_config = process.LoadWith(perception::Vision::LoadConfig);
   const std::filesystem::path table_file = ColourTableFile(process, vision_config.vision.colour_table);
   const RobotKinematics kinematics = RobotKinematics::Load(process.model());
   perception::Vision vision(vision_config, perception::ColourTable::Load(table_file),
                             process.model().camera, kinematics);
+  const FieldSpec field = FieldSpec::Load(FieldFile(process.options().models_dir));
+  // A stream of the match's seed of this robot's own.
+  std::mt19937_64 rng(process.options().seed ^ (std::hash<std::string>{}(process.options().robot) | 1));
+  localization::Localization localization(process.Load<localization::Localization::Params>("localization"), field,
+                                          &rng);
   process.LogParameterOrigins();
   process.Log("colour table " + table_file.string());
 
-  localization::OdometryLocalizer::Inputs motion{};
-  localization::OdometryLocalizer::Output estimate{};
+  const bool blue = process.options().robot.rfind("blue", 0) == 0;
+  const int team = blue ? uchile_msgs::team_message_t::TEAM_BLUE : uchile_msgs::team_message_t::TEAM_RED;
+  const int player = process.options().robot.back() - '0';
+  // Until the game controller says otherwise, blue defends the sky-blue goal (its default).
+  TeamFrame frame{blue};
+
+  localization::Localization::Inputs seen_by_localization;
+  localization::Localization::Output estimate;
+  std::array<localization::LandmarkPercept, perception::ObjectDetector::kMaxObjects> landmarks{};
+  std::array<localization::TeammateBall, 3> teammates{};
+  localization::BallObservation ball{};
   uchile_msgs::vision_percepts_t percepts{};
   percepts.objects.reserve(perception::ObjectDetector::kMaxObjects);
   percepts.line_points.reserve(perception::LineDetector::kMaxCandidates);
   perception::YuvImage image;
   perception::Vision::Output seen;
   double body_height = 0;  // [m] from odometry; 0 (unknown) makes vision use its default
+  localization::Pose2 odometry_pose;
   uchile_msgs::localization_t belief{};
 
   platform::SensorReadings sensors;
   while (process.robot().Read(&sensors) == platform::RobotInterface::ReadStatus::kTick) {
     // Odometry is cumulative, so the newest listed message is all that is needed.
     if (const auto* o = runtime.Input(odometry)) {
-      motion.odometry = {o->x, o->y, o->theta};
+      odometry_pose = {o->x, o->y, o->theta};
       body_height = o->body_height;
     }
-    if (const auto* frame = sensors.camera) {
-      percepts.utime = frame->utime;
-      percepts.frame_index = frame->frame_index;
-      percepts.head_tilt = frame->head_tilt;
-      percepts.head_pan = frame->head_pan;
-      percepts.head_nod = frame->head_nod;
-      percepts.body_roll = frame->body_roll;
-      percepts.body_pitch = frame->body_pitch;
-      CopyPlanes(*frame, &image);
+    if (const auto* g = runtime.Input(game_state)) {
+      const bool blue_defends_skyblue = g->blue_goal_color == uchile_msgs::game_state_t::GOAL_SKYBLUE;
+      frame.turned = blue == blue_defends_skyblue;
+    }
+    if (const auto* frame_in = sensors.camera) {
+      const double now = static_cast<double>(frame_in->utime) * 1e-6;
+      percepts.utime = frame_in->utime;
+      percepts.frame_index = frame_in->frame_index;
+      percepts.head_tilt = frame_in->head_tilt;
+      percepts.head_pan = frame_in->head_pan;
+      percepts.head_nod = frame_in->head_nod;
+      percepts.body_roll = frame_in->body_roll;
+      percepts.body_pitch = frame_in->body_pitch;
+      CopyPlanes(*frame_in, &image);
       vision.Update({&image,
-                     {{frame->head_tilt, frame->head_pan, frame->head_nod},
-                      frame->body_roll,
-                      frame->body_pitch,
+                     {{frame_in->head_tilt, frame_in->head_pan, frame_in->head_nod},
+                      frame_in->body_roll,
+                      frame_in->body_pitch,
                       body_height},
-                     static_cast<double>(frame->utime) * 1e-6,
-                     {motion.odometry.x, motion.odometry.y, motion.odometry.theta}},
+                     now,
+                     {odometry_pose.x, odometry_pose.y, odometry_pose.theta}},
                     &seen);
       FillObjects(seen.objects, &percepts);
       FillLines(seen.lines, &percepts);
       FillBall(seen, &percepts.ball);
       runtime.Publish(process.channels().percepts, percepts);
 
-      localizer.Update(motion, &estimate);
-      belief.utime = frame->utime;
-      belief.x = estimate.pose.x;
-      belief.y = estimate.pose.y;
-      belief.theta = estimate.pose.theta;
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) belief.pose_covariance[r][c] = estimate.covariance[r][c];
+      bool ball_seen = false;
+      const int num_landmarks = LandmarksOf(seen.objects, &landmarks, &ball, &ball_seen);
+      int num_teammates = 0;
+      if (const auto* inbox = runtime.Input(team_in)) {
+        num_teammates = TeammatesOf(*inbox, team, player, now, frame, &teammates);
       }
-      belief.pose_dispersion = estimate.dispersion;
-      belief.ball_covariance[0][0] = belief.ball_covariance[1][1] = 1e6;  // never seen: unknown
+      seen_by_localization.time = now;
+      seen_by_localization.odometry = odometry_pose;
+      seen_by_localization.landmarks = std::span(landmarks.data(), static_cast<std::size_t>(num_landmarks));
+      seen_by_localization.ball = ball_seen ? &ball : nullptr;
+      seen_by_localization.ball_velocity_R = seen.ball.tracked ? seen.ball.v_R : Eigen::Vector2d::Zero();
+      seen_by_localization.teammates = std::span(teammates.data(), static_cast<std::size_t>(num_teammates));
+      localization.Update(seen_by_localization, &estimate);
+      belief.utime = frame_in->utime;
+      FillBelief(estimate, frame, &belief);
       runtime.Publish(process.channels().localization, belief);
     }
     process.robot().EndTick();

@@ -33,6 +33,8 @@ Usage: )" + program + R"( [options]
   --config DIR        config folder (default <root>/config)
   --models DIR        models folder (default <root>/models)
   --scenario NAME     config layer between robots/<robot> and defaults
+  --seed N            seed of the process's random generators (default 1); uchile-match
+                      passes the match's, so the same seed gives the same match
   --replay LOG        log-replay backend: serve the ticks recorded in LOG (an LCM log)
   --output-url URL    with --replay: where outputs go (default --lcm-url), e.g.
                       file:///tmp/out.lcm?mode=w
@@ -64,6 +66,18 @@ Exit status: 0 at the end of the run, 2 for bad options, config or model,
     else if (arg == "--scenario") options.scenario = value();
     else if (arg == "--replay") options.replay_log = value();
     else if (arg == "--output-url") options.output_url = value();
+    else if (arg == "--seed") {
+      const std::string text = value();
+      std::size_t used = 0;
+      try {
+        options.seed = std::stoull(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || text.empty() || text[0] == '-') {
+        throw ConfigError("--seed: expected a whole number >= 0, got '" + text + "'");
+      }
+    }
     else throw ConfigError("unknown option '" + arg + "' (see --help)");
   }
   if (!team.empty() || !player.empty()) {

@@ -3,6 +3,7 @@
 // layered config, the start-up log and the robot interface backend (live LCM
 // or log replay). The process mains wire modules; this file wires the rest.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@ struct ProcessOptions {
   std::string scenario;
   std::string replay_log;  ///< non-empty: log-replay backend
   std::string output_url;  ///< with replay: where outputs go (default: lcm_url)
+  std::uint64_t seed = 1;  ///< of the process's random generators (uchile-match passes its own)
 };
 
 /// Parses argv; prints help and exits 0 on --help; throws ConfigError naming

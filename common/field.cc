@@ -53,6 +53,10 @@ FieldSpec FieldSpec::Load(const std::filesystem::path& file) {
   return f;
 }
 
+std::filesystem::path FieldFile(const std::filesystem::path& models_dir) {
+  return models_dir / "field" / "field_2005.yaml";
+}
+
 Eigen::Vector2d LandmarkPosition(const FieldSpec& f, Landmark landmark) {
   switch (landmark) {
     case Landmark::kBeaconPinkOverYellow: return {-f.beacon_x, -f.beacon_y};

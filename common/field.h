@@ -38,6 +38,9 @@ struct FieldSpec {
   static FieldSpec Load(const std::filesystem::path& file);
 };
 
+/// The field description in a models folder: models/field/field_2005.yaml.
+std::filesystem::path FieldFile(const std::filesystem::path& models_dir);
+
 /// What localization can recognise on the field (the order of the beacon and
 /// goal kinds of perception::ObjectKind and object_percept_t).
 enum class Landmark {
@@ -54,5 +57,15 @@ enum class Landmark {
 /// from the yellow goal, the left (+y) beacons have the goal colour on top, the
 /// right ones pink on top [RS-FIELD GLField.java].
 Eigen::Vector2d LandmarkPosition(const FieldSpec& field, Landmark landmark);
+
+/// A team's frame W (+x toward the goal it attacks) against F: W is F itself
+/// for the team that defends the yellow goal (at -x of F), F turned by pi for
+/// the team that defends the sky-blue one. The same map takes W to F.
+struct TeamFrame {
+  bool turned = false;  ///< the team defends the sky-blue goal
+  Eigen::Vector2d Map(const Eigen::Vector2d& p) const { return turned ? Eigen::Vector2d(-p) : p; }
+  /// [rad] a heading, not wrapped.
+  double MapHeading(double theta) const { return turned ? theta + 3.14159265358979323846 : theta; }
+};
 
 }  // namespace uchile

@@ -17,7 +17,8 @@ RobotChannels::RobotChannels(std::string_view name)
       odometry(robot + "/odometry"),
       percepts(robot + "/percepts"),
       localization(robot + "/localization"),
-      team_out(robot + "/team_out") {}
+      team_out(robot + "/team_out"),
+      team_in(robot + "/team_in") {}
 
 std::string RobotBusUrl(const std::string& base_url, int robot_index) {
   const std::string scheme = "udpm://";

@@ -33,6 +33,7 @@ struct RobotChannels {
   std::string percepts;       ///< vision_percepts_t, perceptual -> engine
   std::string localization;   ///< localization_t, perceptual -> engine
   std::string team_out;       ///< team_message_t, engine -> relay
+  std::string team_in;        ///< team_inbox_t, relay -> both processes
 };
 
 /// The bus of robot `robot_index` (0..7: blue1..blue4, red1..red4) derived

@@ -112,4 +112,36 @@ std::string CheckLocalization(const uchile_msgs::localization_t& l) {
   return "";
 }
 
+std::string CheckTeamMessage(const uchile_msgs::team_message_t& m) {
+  if (m.team != uchile_msgs::team_message_t::TEAM_BLUE && m.team != uchile_msgs::team_message_t::TEAM_RED) {
+    return "team is neither TEAM_BLUE nor TEAM_RED";
+  }
+  if (m.player < 1 || m.player > 4) return "player is not 1..4";
+  if (!AllFinite({m.x, m.y, m.theta, m.pose_dispersion, m.ball_x, m.ball_y, m.ball_age, m.kick_target_x,
+                  m.kick_target_y})) {
+    return "a value is not finite";
+  }
+  for (const auto& row : m.ball_covariance) {
+    if (!AllFinite(row)) return "ball_covariance is not finite";
+  }
+  return "";
+}
+
+std::string CheckTeamInbox(const uchile_msgs::team_inbox_t& inbox) {
+  if (inbox.num_messages < 0) return "negative count";
+  for (const auto& m : inbox.messages) {
+    if (auto why = CheckTeamMessage(m); !why.empty()) return "a message: " + why;
+  }
+  return "";
+}
+
+std::string CheckGameState(const uchile_msgs::game_state_t& state) {
+  if (state.blue_goal_color != uchile_msgs::game_state_t::GOAL_SKYBLUE &&
+      state.blue_goal_color != uchile_msgs::game_state_t::GOAL_YELLOW) {
+    return "blue_goal_color is neither GOAL_SKYBLUE nor GOAL_YELLOW";
+  }
+  if (state.half < 1) return "half is not 1 or more";
+  return "";
+}
+
 }  // namespace uchile::platform

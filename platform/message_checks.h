@@ -12,6 +12,8 @@
 #include "uchile_msgs/joint_state_t.hpp"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
+#include "uchile_msgs/team_inbox_t.hpp"
+#include "uchile_msgs/game_state_t.hpp"
 #include "uchile_msgs/vision_percepts_t.hpp"
 
 namespace uchile::platform {
@@ -22,5 +24,8 @@ std::string CheckJointCommand(const RobotModel& model, const uchile_msgs::joint_
 std::string CheckOdometry(const uchile_msgs::odometry_t& odometry);
 std::string CheckPercepts(const uchile_msgs::vision_percepts_t& percepts);
 std::string CheckLocalization(const uchile_msgs::localization_t& localization);
+std::string CheckTeamMessage(const uchile_msgs::team_message_t& message);
+std::string CheckTeamInbox(const uchile_msgs::team_inbox_t& inbox);
+std::string CheckGameState(const uchile_msgs::game_state_t& state);
 
 }  // namespace uchile::platform

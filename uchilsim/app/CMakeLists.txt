@@ -2,7 +2,7 @@
 if(NOT TARGET uchile_sim_physics)
   return()  # the physics is not in this tree yet
 endif()
-add_library(uchile_sim_app simulator.cc camera_pipeline.cc match_options.cc)
+add_library(uchile_sim_app simulator.cc camera_pipeline.cc match_options.cc team_relay.cc)
 target_include_directories(uchile_sim_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(uchile_sim_app PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
 target_link_libraries(uchile_sim_app

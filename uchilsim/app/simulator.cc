@@ -61,6 +61,7 @@ struct SimRobot {
   platform::RobotChannels channels;
   int physics = -1;
   Inbox<uchile_msgs::joint_command_t>* commands = nullptr;
+  Inbox<uchile_msgs::team_message_t>* team_out = nullptr;
   int64_t frames = 0;
   bool on_field = true;
   // This tick's joint state, made before any message is sent (a send wakes
@@ -87,6 +88,7 @@ void ReadParams(ParamReader& reader, SimulatorParams* params) {
   reader.Read("overview_period_ticks", &params->overview_period_ticks);
   reader.Read("joint_position_noise", &params->joint_position_noise);
   reader.Read("accelerometer_noise", &params->accelerometer_noise);
+  if (reader.Has("team_relay")) ReadParams(reader.Child("team_relay"), &params->team_relay);
   if (!(params->joint_position_noise >= 0) || !(params->accelerometer_noise >= 0)) {
     throw ConfigError(reader.source() + ": sensor noise must not be negative");
   }
@@ -134,6 +136,10 @@ struct Simulator::Impl {
   std::vector<SimRobot> robots;
   std::vector<ProcessName> process_names;
   std::size_t camera_link = 0;
+  std::unique_ptr<TeamRelay> relay;
+  bool present[8] = {};                 // which robots play, by RobotIndex
+  uchile_msgs::team_inbox_t inbox{};    // delivered at this tick, reused
+  int64_t game_state_utime = -1;        // of the last game_state published
 
   /// Uniform noise of standard deviation `sigma`, from the match's generator.
   double Noise(double sigma) {
@@ -147,7 +153,7 @@ struct Simulator::Impl {
       throw ConfigError("--scenario " + o.scenario + ": no folder config/scenarios/" + o.scenario);
     }
     params = LoadParams<SimulatorParams>(config, "simulator", &origins);
-    field = FieldSpec::Load(fs::path(o.root) / "models/field/field_2005.yaml");
+    field = FieldSpec::Load(FieldFile(fs::path(o.root) / "models"));
     field_description = BuildFieldDescription(field);
     ball_description = BuildBallDescription(field);
     robot_description = LoadUrdf(UrdfOf(o.root, o.model));
@@ -205,7 +211,7 @@ struct Simulator::Impl {
       if (entry.model != o.model) {
         throw ConfigError(o.scene + ": robot '" + entry.name + "' is an " + entry.model + "; this match plays " + o.model);
       }
-      SimRobot robot{entry.name, *id, platform::RobotChannels(entry.name), -1, nullptr, 0, true};
+      SimRobot robot{entry.name, *id, platform::RobotChannels(entry.name)};
       robot.physics = physics->AddRobot(robot_description, entry.name, Eigen::Isometry3d::Identity(), stand);
       physics->SetRobotPoseOnCarpet(robot.physics, entry.X_FR.p.x(), entry.X_FR.p.y(), entry.X_FR.theta, stand);
       const Eigen::Vector4d tint = id->team == Team::kBlue ? Eigen::Vector4d(0.2, 0.3, 1.0, 1) : Eigen::Vector4d(1.0, 0.2, 0.2, 1);
@@ -213,6 +219,9 @@ struct Simulator::Impl {
       robot.commands = &bus->Subscribe<uchile_msgs::joint_command_t>(
           robot.channels.joint_command, 8,
           [this](const auto& command) { return platform::CheckJointCommand(robot_model, command); });
+      robot.team_out = &bus->Subscribe<uchile_msgs::team_message_t>(robot.channels.team_out, 8,
+                                                                    platform::CheckTeamMessage);
+      present[RobotIndex(*id)] = true;
       robots.push_back(std::move(robot));
     }
     if (o.camera_dump_every > 0) fs::create_directories(fs::path(o.output_dir) / "frames");
@@ -231,6 +240,7 @@ struct Simulator::Impl {
       cameras_setup.video_frames_per_second = 1.0 / (params.overview_period_ticks * kPeriod);
     }
     cameras = std::make_unique<CameraPipeline>(std::move(cameras_setup));
+    relay = std::make_unique<TeamRelay>(params.team_relay, o.seed ^ 0x5851f42d4c957f2dULL);  // a stream of its own
     fs::create_directories(fs::path(o.output_dir) / "logs");
     for (const SimRobot& robot : robots) {
       for (const char* process : {"perceptual", "engine"}) {
@@ -239,7 +249,8 @@ struct Simulator::Impl {
                                          "--lcm-url", o.lcm_url,
                                          "--robot-lcm-url", platform::RobotBusUrl(o.lcm_url, RobotIndex(robot.id)),
                                          "--config", (fs::path(o.root) / "config").string(),
-                                         "--models", (fs::path(o.root) / "models").string()};
+                                         "--models", (fs::path(o.root) / "models").string(),
+                                         "--seed", std::to_string(o.seed)};
         if (!o.scenario.empty()) argv.insert(argv.end(), {"--scenario", o.scenario});
         if (std::string(process) == "perceptual") {
           argv.insert(argv.end(), {"--camera-lcm-url", platform::CameraBusUrl(o.lcm_url, RobotIndex(robot.id))});
@@ -350,6 +361,20 @@ struct Simulator::Impl {
     bus->Publish(robot.channels.camera, frames[index]);
     clock->List(robot.name, robot.channels.camera, frames[index].utime);
     clock->Serve({robot.name, "perceptual"});
+    // What the perceptual process reads on its ticks only: the game state
+    // (which goal the team defends) and the team messages due.
+    if (game_state_utime >= 0) clock->List(robot.name, std::string(platform::kGameStateChannel), game_state_utime);
+    if (relay->Deliver(RobotIndex(robot.id), clock->utime(), &inbox)) {
+      bus->Publish(robot.channels.team_in, inbox);
+      clock->List(robot.name, robot.channels.team_in);
+    }
+  }
+
+  /// The team messages the engines sent at this tick (acknowledged, so here), to the relay.
+  void RelayTeamMessages(int64_t utime) {
+    for (const SimRobot& robot : robots) {
+      if (const auto* message = robot.team_out->Find(utime)) relay->Send(RobotIndex(robot.id), *message, utime, present);
+    }
   }
 
   void PublishGroundTruth(int64_t utime, uchile_msgs::ground_truth_t* truth) {
@@ -433,15 +458,17 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
     for (std::size_t i = 0; i < s.robots.size(); ++i) s.Sense(tick, utime, i, s.robots[i]);
     s.snapshot.video_frame = s.options.video && tick % s.params.overview_period_ticks == 0;
     s.cameras->Submit(&s.snapshot);  // rendered while the processes compute and the physics steps
-    for (std::size_t i = 0; i < s.robots.size(); ++i) s.PublishSensors(i);
     if (tick % s.params.game_state_period_ticks == 0 || !judged.events.empty()) {
       GameStateToMessage(judged.state, utime, &game_state);
       s.bus->Publish(std::string(platform::kGameStateChannel), game_state);
+      s.game_state_utime = utime;
     }
+    for (std::size_t i = 0; i < s.robots.size(); ++i) s.PublishSensors(i);
     s.PublishGroundTruth(utime, &truth);
 
     s.clock->PublishTick();
     s.clock->AwaitAcks();
+    s.RelayTeamMessages(utime);
     s.recorder->WriteTick(*s.clock, s.process_names);
     s.clock->Advance();
     result.ticks = tick + 1;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "uchilsim/app/team_relay.h"
 #include "uchilsim/app/match_options.h"
 
 namespace uchile::sim {
@@ -30,6 +31,7 @@ struct SimulatorParams {
   /// Sensor noise, uniform with these standard deviations, from the match seed.
   double joint_position_noise = 0.001;  ///< [rad] encoder noise
   double accelerometer_noise = 0.05;    ///< [m/s^2]
+  TeamRelay::Params team_relay;         ///< the wireless between teammates
 };
 void ReadParams(ParamReader& reader, SimulatorParams* params);
 

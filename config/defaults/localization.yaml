@@ -1,0 +1,11 @@
+# localization::Localization (localization/localization.h): the perceptual process's
+# second half. Every key is optional; the built-in defaults are the report's numbers
+# (docs/decisions/0007-localization-readings.md).
+self_localizer:
+  ekf_reset_distance: 0.5     # m: the EKF restarts from MCL when they disagree by more...
+  ekf_reset_dispersion: 0.3   # m: ...while MCL's dispersion (eq. 23) is under this
+ball_ekf:
+  ball_process_noise: 0.05    # m^2/s, the ball's position variance growth (it rolls)
+  teammate_age_noise: 0.1     # m^2/s added to a teammate's covariance per second of age
+  teammate_max_age: 2.0       # s, older teammate estimates are ignored
+  max_teammates: 3
