@@ -7,6 +7,7 @@ namespace uchile {
 
 ConfigPath::ConfigPath(std::filesystem::path root, std::string_view robot,
                        std::string_view scenario) {
+  if (!robot.empty() && !scenario.empty()) folders_.push_back(root / "scenarios" / scenario / "robots" / robot);
   if (!robot.empty()) folders_.push_back(root / "robots" / robot);
   if (!scenario.empty()) folders_.push_back(root / "scenarios" / scenario);
   folders_.push_back(root / "defaults");

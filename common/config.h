@@ -34,7 +34,8 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The folders searched for module parameter files, most specific first.
+/// The folders searched for module parameter files, most specific first:
+/// scenarios/<scenario>/robots/<robot>/, robots/<robot>/, scenarios/<scenario>/, defaults/.
 class ConfigPath {
  public:
   /// `root` is the config/ folder; an empty `robot` or `scenario` skips that layer.

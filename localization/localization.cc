@@ -28,6 +28,8 @@ void Localization::Update(const Inputs& in, Output* out) {
   int n = 0;
   for (const LandmarkPercept& p : in.landmarks) {
     if (n == static_cast<int>(observations_.size())) break;
+    const bool goal = p.landmark == Landmark::kGoalYellow || p.landmark == Landmark::kGoalSkyblue;
+    if (goal && (!p.wholly_in_image || p.distance < params_.min_goal_distance)) continue;
     LandmarkObservation& o = observations_[static_cast<std::size_t>(n++)];
     o.p_W = LandmarkPosition(field_, p.landmark);
     o.distance = p.distance;
@@ -60,6 +62,8 @@ void Localization::Update(const Inputs& in, Output* out) {
 void ReadParams(ParamReader& reader, Localization::Params* params) {
   if (reader.Has("self_localizer")) ReadParams(reader.Child("self_localizer"), &params->self);
   if (reader.Has("ball_ekf")) ReadParams(reader.Child("ball_ekf"), &params->ball);
+  reader.Read("min_goal_distance", &params->min_goal_distance);
+  if (!(params->min_goal_distance >= 0)) throw ConfigError(reader.Where("min_goal_distance") + ": must not be negative [m]");
 }
 
 }  // namespace uchile::localization

@@ -39,6 +39,9 @@ class Localization {
   struct Params {
     SelfLocalizer::Params self;
     BallEkf::Params ball;
+    /// [m] goals seen nearer, or cut by the image border, are not used: the
+    /// bottom centre of such a goal's region is not its mouth's centre.
+    double min_goal_distance = 1.5;
   };
   struct Inputs {
     double time = 0;  ///< [s] the frame's exposure

@@ -103,7 +103,12 @@ bool MotionEngine::WantsItinerary(const MotionRequest& request, const Itinerary*
 bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output* out) {
   if (activity_ == Activity::kWaiting) {
     if (!in.measured_position) return false;
-    for (std::size_t j = 0; j < kNumMotionJoints; ++j) q_[j] = in.measured_position->values[j];
+    // From the measured pose, inside the limits (encoder noise can put a joint
+    // at its stop a hair beyond them, and a command there would be refused).
+    for (std::size_t j = 0; j < kNumMotionJoints; ++j) {
+      const JointLimits& limits = model_.joints.values[j];
+      q_[j] = std::clamp(in.measured_position->values[j], limits.min_position, limits.max_position);
+    }
     body_.Reset(q_);
     head_.Reset(q_);
     MotionJoints stand = q_;

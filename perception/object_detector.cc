@@ -246,15 +246,26 @@ void ObjectDetector::Update(const RegionExtractor::Output& in, const CameraGeome
     both.right = std::max(pink.right, band.right);
     both.bottom = std::max(pink.bottom, band.bottom);
     SetBox(both, width, height, beacon);
-    // Distance from the size of the two bands along "up" (2 band heights).
+    // Distance from the two bands' extent along "up" (2 band heights, upright):
+    // the rays through their top and bottom rise at elevations e1 > e0, and an
+    // upright segment of length L at horizontal distance D from the camera
+    // spans D (tan e1 - tan e0) = L, whatever the camera's tilt and roll.
     const auto pu = extent(pink, up), bu = extent(band, up);
-    const double span_px = std::max(pu[1], bu[1]) - std::min(pu[0], bu[0]);
-    const double f = std::abs(up.x()) * camera.fx() + std::abs(up.y()) * camera.fy();
+    const double low = std::min(pu[0], bu[0]), high = std::max(pu[1], bu[1]);
     const double u = 0.5 * (both.left + both.right + 1), v = 0.5 * (both.top + both.bottom + 1);
-    const double range = 2 * cp.band_height * f / std::max(span_px, 1.0);
-    Eigen::Vector3d p_R = camera.X_RC().translation() + range * camera.RayR(u, v);
+    const Eigen::Vector2d base = Eigen::Vector2d(u, v) - up * Eigen::Vector2d(u, v).dot(up);
+    const double shrink = 0.5 * cp.span_bias_px;
+    const Eigen::Vector2d top = base + up * (high - shrink), bottom = base + up * (low + shrink);
+    const double rise = std::tan(-camera.Depression(top.x(), top.y())) -
+                        std::tan(-camera.Depression(bottom.x(), bottom.y()));
+    const double horizontal = 2 * cp.band_height / std::max(rise, 1e-6) + cp.radius;
+    const Eigen::Vector3d ray = camera.RayR(u, v);
+    const Eigen::Vector2d toward = ray.head<2>().normalized();
+    Eigen::Vector3d p_R = camera.X_RC().translation();
+    p_R.head<2>() += horizontal * toward;
     p_R.z() = cp.centre_height;
-    SetPosition(p_R, range * 1.0 / std::max(span_px, 1.0), beacon);
+    const double span_px = high - low;
+    SetPosition(p_R, horizontal / std::max(span_px, 1.0), beacon);  // a pixel of the span
     beacon->detection_confidence =
         Clamp01(best_score) * Clamp01(std::min(pink.mass, band.mass) / (4.0 * cp.min_band_mass_px));
     beacon->azimuth_confidence =
@@ -340,6 +351,8 @@ void ReadParams(ParamReader& reader, ObjectDetector::Params* p) {
   beacon.Read("max_mass_ratio", &p->beacon.max_mass_ratio);
   beacon.Read("band_height", &p->beacon.band_height);
   beacon.Read("centre_height", &p->beacon.centre_height);
+  beacon.Read("radius", &p->beacon.radius);
+  beacon.Read("span_bias_px", &p->beacon.span_bias_px);
   ParamReader& goal = reader.Child("goal");
   goal.Read("min_mass_px", &p->goal.min_mass_px);
   ParamReader& robot = reader.Child("robot");

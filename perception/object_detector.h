@@ -84,6 +84,8 @@ class ObjectDetector {
       double max_mass_ratio = 4.0;
       double band_height = 0.10;    ///< [m] each colour band
       double centre_height = 0.30;  ///< [m] between the two bands, above the ground
+      double radius = 0.05;         ///< [m] the bands are seen at their front, the axis is this far behind
+      double span_bias_px = 0.0;    ///< [px] taken off the bands' extent (segmentation grows edges)
     } beacon;
     struct Goal {
       int min_mass_px = 25;  ///< [px]

@@ -9,3 +9,4 @@ ball_ekf:
   teammate_age_noise: 0.1     # m^2/s added to a teammate's covariance per second of age
   teammate_max_age: 2.0       # s, older teammate estimates are ignored
   max_teammates: 3
+min_goal_distance: 1.5        # m: a goal seen nearer, or cut by the image border, is not used

@@ -15,6 +15,8 @@ beacon:
   max_mass_ratio: 4.0     # between the two bands
   band_height: 0.10       # m, field_2005.yaml beacon.band_height
   centre_height: 0.30     # m, between the bands: white_height + band_height
+  radius: 0.05            # m, field_2005.yaml beacon.radius (the distance is to the axis)
+  span_bias_px: 0.4       # px taken off the two bands' extent (segmentation grows edges; fitted on UCHILSIM walks)
 goal:
   min_mass_px: 25         # px
 robot:

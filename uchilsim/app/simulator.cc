@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -89,6 +90,21 @@ void ReadParams(ParamReader& reader, SimulatorParams* params) {
   reader.Read("joint_position_noise", &params->joint_position_noise);
   reader.Read("accelerometer_noise", &params->accelerometer_noise);
   if (reader.Has("team_relay")) ReadParams(reader.Child("team_relay"), &params->team_relay);
+  if (reader.Has("kidnaps")) {
+    for (ParamReader* item : reader.Items("kidnaps")) {
+      SimulatorParams::Kidnap k;
+      double yaw_deg = 0;
+      item->Require("at", &k.at);
+      item->Require("robot", &k.robot);
+      item->Require("x", &k.x);
+      item->Require("y", &k.y);
+      item->Require("yaw_deg", &yaw_deg);
+      k.yaw = yaw_deg * std::numbers::pi / 180;
+      if (!(k.at >= 0)) throw ConfigError(item->Where("at") + ": must not be negative [s]");
+      if (auto why = platform::CheckRobotName(k.robot); !why.empty()) throw ConfigError(item->Where("robot") + ": " + why);
+      params->kidnaps.push_back(k);
+    }
+  }
   if (!(params->joint_position_noise >= 0) || !(params->accelerometer_noise >= 0)) {
     throw ConfigError(reader.source() + ": sensor noise must not be negative");
   }
@@ -223,6 +239,11 @@ struct Simulator::Impl {
                                                                     platform::CheckTeamMessage);
       present[RobotIndex(*id)] = true;
       robots.push_back(std::move(robot));
+    }
+    for (const SimulatorParams::Kidnap& k : params.kidnaps) {
+      if (std::none_of(robots.begin(), robots.end(), [&](const SimRobot& r) { return r.name == k.robot; })) {
+        throw ConfigError("simulator.yaml kidnaps: robot '" + k.robot + "' does not play in this match");
+      }
     }
     if (o.camera_dump_every > 0) fs::create_directories(fs::path(o.output_dir) / "frames");
     cameras_setup.field = field_description;
@@ -370,6 +391,20 @@ struct Simulator::Impl {
     }
   }
 
+  /// The scenario's kidnaps due at this tick.
+  void Kidnap(int64_t utime, MatchResult* result) {
+    for (const SimulatorParams::Kidnap& k : params.kidnaps) {
+      const auto at = static_cast<int64_t>(std::llround(k.at * 1e6));
+      if (at > utime || at <= utime - kPeriodUs) continue;
+      for (const SimRobot& robot : robots) {
+        if (robot.name != k.robot) continue;
+        physics->SetRobotPoseOnCarpet(robot.physics, k.x, k.y, k.yaw, stand);
+        result->events.push_back(std::to_string(utime / 1000) + " ms: kidnap " + robot.name + " to (" +
+                                 std::to_string(k.x) + ", " + std::to_string(k.y) + ")");
+      }
+    }
+  }
+
   /// The team messages the engines sent at this tick (acknowledged, so here), to the relay.
   void RelayTeamMessages(int64_t utime) {
     for (const SimRobot& robot : robots) {
@@ -451,6 +486,7 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
       s.physics->Advance(kPeriod);
     }
     s.Judge(utime, &judged, &result);
+    s.Kidnap(utime, &result);
     if (tick > 0) s.cameras->Collect(&s.frames, &s.exposed);
     s.snapshot.robots.resize(s.robots.size());  // the first snapshots come back empty
     s.snapshot.X_FBall = Eigen::Isometry3d::Identity();

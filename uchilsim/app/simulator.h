@@ -32,6 +32,14 @@ struct SimulatorParams {
   double joint_position_noise = 0.001;  ///< [rad] encoder noise
   double accelerometer_noise = 0.05;    ///< [m/s^2]
   TeamRelay::Params team_relay;         ///< the wireless between teammates
+  /// A robot picked up and put down elsewhere without being told (tests of
+  /// localization's recovery): at `at`, robot `robot` to (x, y, yaw) in F.
+  struct Kidnap {
+    double at = 0;  ///< [s] simulated
+    std::string robot;
+    double x = 0, y = 0, yaw = 0;  ///< [m, m, rad]; the file gives yaw_deg
+  };
+  std::vector<Kidnap> kidnaps;
 };
 void ReadParams(ParamReader& reader, SimulatorParams* params);
 
