@@ -19,6 +19,8 @@ uchile_add_process_test(integration.log_replay integration/log_replay_test.py LA
 if(TARGET uchile-match)
   uchile_add_process_test(integration.match integration/match_test.py LABELS sim integration regression TIMEOUT 600)
   uchile_add_process_test(integration.motion integration/motion_test.py LABELS motion integration TIMEOUT 300)
+  uchile_add_process_test(integration.localization integration/localization_test.py
+    LABELS localization integration TIMEOUT 900)
 endif()
 
 add_subdirectory(benchmark)
