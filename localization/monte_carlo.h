@@ -6,8 +6,17 @@
 //      uniform noise proportional to the step;
 //   2. observation model: a landmark similarity q per individual, eq. (13)
 //      (with the squares the printed equation lacks, docs/decisions/0007);
-//   3. weights move toward q by at most +u / -d per frame, eq. (16)-(17)
-//      (u = 0.1, d = 0.05 for landmarks);
+//   2b. line points, eq. (14)-(15): each measured ray (alpha_m, beta_m) is put
+//      on the field from the individual's pose and the camera's position in R,
+//      the nearest model point of its class is looked up (LineModel, Fig. 6),
+//      and its expected angles (alpha_h, beta_h) from the individual's camera
+//      are compared: g(alpha_m, alpha_h, 1) g(beta_m, beta_h, 10), angles in
+//      radians, g = exp(-sigma (m - h)^2). q_field is the product over the
+//      frame's field-line points, q_goal over its goal-line points of either
+//      goal (docs/decisions/0007, readings 15-17);
+//   3. weights move toward each q by at most +u / -d per frame, eq. (16)-(17),
+//      every change measured from the last weight and the changes summed
+//      (u = 0.1, d = 0.05 for landmarks; 0.02, 0.01 for field and for goal lines);
 //   4. sensor resetting: three individuals from the EKF (its solution and two
 //      small variations) and one from single-landmark localization, weighed by
 //      the same model and inserted by the algorithm of Fig. 7 (a random
@@ -18,20 +27,32 @@
 //      (1 - p) (fx, fy, fo), p its similarity, so good ones stay put;
 //   7. the estimate: weighted mean, circular mean of the headings (eq. 20-22),
 //      and the dispersion of eq. (23), the belief strategy reads.
-// Line points (eq. 14-15) join with the vision's line percepts.
+// Frames: individuals and landmark places in W; the line model in F
+// (Params::opponent_goal_skyblue says whether W = F or W = F turned by pi).
+// At most kMaxLinePoints line points per frame are used (the first ones).
 //
 // Randomness: only from the generator passed in (seeded by the caller).
 // Allocation: none after construction.
 
 #include <Eigen/Core>
+#include <array>
 #include <random>
 #include <span>
 #include <vector>
 
 #include "common/config.h"
+#include "localization/line_model.h"
 #include "localization/pose_ekf.h"
 
 namespace uchile::localization {
+
+/// What one camera frame saw, for MCL and the self-localizer.
+struct Observations {
+  std::span<const LandmarkObservation> landmarks;  ///< beacons and goals
+  std::span<const LineObservation> lines;          ///< line points (rays from the camera)
+  /// [m] the camera centre in R at exposure (x, y, height above the ground).
+  Eigen::Vector3d p_RC = Eigen::Vector3d(0, 0, 0.25);
+};
 
 class MonteCarloLocalizer {
  public:
@@ -42,6 +63,15 @@ class MonteCarloLocalizer {
     /// eq. (13): the angle deviation sigma_o [rad]; distances use Table 1.
     double landmark_angle_sigma = 3.14159265358979323846 / 10;
     double landmark_increment = 0.1, landmark_decrement = 0.05;  ///< u, d of eq. (17)
+    /// eq. (14)-(15): the sigmas of g for alpha and beta [1/rad^2].
+    double line_alpha_sigma = 1.0, line_beta_sigma = 10.0;
+    double field_line_increment = 0.02, field_line_decrement = 0.01;  ///< u, d of eq. (17), field lines
+    double goal_line_increment = 0.02, goal_line_decrement = 0.01;    ///< u, d of eq. (17), goal lines
+    /// [rad] line points less far below the horizon than this are not used
+    /// (they would land too far away to tell anything).
+    double line_min_beta = 0.02;
+    /// W's +x points at the sky-blue goal (W = F); false: at the yellow goal (W = F turned by pi).
+    bool opponent_goal_skyblue = true;
     /// eq. (19): mutation amplitudes [m, m, rad] (fx = 20 cm, fy = 10 cm, fo = 6 deg).
     double mutation_x = 0.20, mutation_y = 0.10, mutation_theta = 6 * 3.14159265358979323846 / 180;
     /// The EKF's two variations for sensor resetting [m, m, rad].
@@ -58,17 +88,20 @@ class MonteCarloLocalizer {
     double similarity = 0;  ///< p_j of eq. (16), 0..1, before normalisation
   };
 
+  static constexpr int kMaxLinePoints = 64;  ///< line points used per frame; more are ignored
+
   /// Individuals spread uniformly over the carpet (the robot could be anywhere).
-  MonteCarloLocalizer(const Params& params, std::mt19937_64* rng);
+  /// `line_model` (may be null: line points are then ignored) must outlive this.
+  MonteCarloLocalizer(const Params& params, std::mt19937_64* rng, const LineModel* line_model = nullptr);
 
   /// Every individual at `pose` (a known start).
   void Reset(const Pose2& pose);
 
-  /// One frame: odometry `u` (R's displacement in R), this frame's landmark
+  /// One frame: odometry `u` (R's displacement in R), this frame's
   /// observations (possibly none), and the EKF's and single-landmark's
-  /// solutions for sensor resetting (only used when there are observations).
-  void Update(const Pose2& u, std::span<const LandmarkObservation> landmarks, const Pose2& ekf,
-              const Pose2& single_landmark);
+  /// solutions for sensor resetting (only used when landmarks were seen: only
+  /// then were they corrected).
+  void Update(const Pose2& u, const Observations& observations, const Pose2& ekf, const Pose2& single_landmark);
 
   const Pose2& estimate() const { return estimate_; }
   double dispersion() const { return dispersion_; }  ///< [m], eq. (23)
@@ -76,6 +109,21 @@ class MonteCarloLocalizer {
 
   /// eq. (13) with squares: exp(-sum (dh_d/sigma_d)^2 - sum (dh_o/sigma_o)^2), in 0..1.
   double LandmarkSimilarity(const Pose2& pose, std::span<const LandmarkObservation> landmarks) const;
+  /// Eq. (14)-(15) for this frame's line points (set by SetLines) seen from
+  /// `pose`: q_field and q_goal, each the product over the points of its kind
+  /// (1 when there are none).
+  struct LineSimilarity {
+    double field = 1, goal = 1;
+    int field_points = 0, goal_points = 0;
+  };
+  LineSimilarity LineSimilarities(const Pose2& pose) const;
+  /// Prepares the frame's line points (at most kMaxLinePoints, those above
+  /// line_min_beta dropped); returns how many are used.
+  int SetLines(std::span<const LineObservation> lines, const Eigen::Vector3d& p_RC);
+  /// Eq. (16)-(17): the similarity after this frame from `last`, with the
+  /// landmark similarity of `landmarks` and the lines of SetLines.
+  double Similarity(const Pose2& pose, double last, std::span<const LandmarkObservation> landmarks) const;
+
   /// The circular mean of eq. (22), weighted.
   static double CircularMean(std::span<const double> angles, std::span<const double> weights);
   /// Fig. 7: replaces a random individual that weighs no more than `newcomer`.
@@ -87,8 +135,20 @@ class MonteCarloLocalizer {
   void Resample();
   void Estimate();
 
+  // One line point of this frame, prepared once for every individual.
+  struct PreparedLine {
+    LineClass line_class;
+    double x_R, y_R;       // [m] the measured point on the ground, in R
+    double cos_a, sin_a;   // the measured direction alpha_m
+    double range;          // [m] from the camera's foot to the measured point
+  };
+
   Params params_;
   std::mt19937_64* rng_;
+  const LineModel* line_model_;
+  std::array<PreparedLine, kMaxLinePoints> lines_{};
+  int num_lines_ = 0;
+  Eigen::Vector3d p_RC_ = Eigen::Vector3d::Zero();
   DispersionTable landmark_table_, goal_table_;
   std::vector<Particle> particles_, scratch_;
   Pose2 estimate_;

@@ -4,15 +4,17 @@
 
 namespace uchile::localization {
 
-SelfLocalizer::SelfLocalizer(const Params& params, std::mt19937_64* rng, const Pose2& start)
-    : params_(params), ekf_(params.ekf, start), mcl_(params.mcl, rng), single_(start) {}
+SelfLocalizer::SelfLocalizer(const Params& params, std::mt19937_64* rng, const Pose2& start,
+                             const LineModel* line_model)
+    : params_(params), ekf_(params.ekf, start), mcl_(params.mcl, rng, line_model), single_(start) {}
 
-void SelfLocalizer::Update(const Pose2& odometry, std::span<const LandmarkObservation> landmarks) {
+void SelfLocalizer::Update(const Pose2& odometry, const Observations& observations) {
+  const std::span<const LandmarkObservation> landmarks = observations.landmarks;
   ekf_.Predict(odometry);
   ekf_.Correct(landmarks);
   single_ = Compose(single_, odometry);
   for (const LandmarkObservation& o : landmarks) single_ = SingleLandmarkUpdate(single_, o, params_.single_landmark);
-  mcl_.Update(odometry, landmarks, ekf_.pose(), single_);
+  mcl_.Update(odometry, observations, ekf_.pose(), single_);
   const Pose2& estimate = mcl_.estimate();
   const double disagreement = std::hypot(ekf_.pose().x - estimate.x, ekf_.pose().y - estimate.y);
   if (disagreement > params_.ekf_reset_distance && mcl_.dispersion() < params_.ekf_reset_dispersion) {

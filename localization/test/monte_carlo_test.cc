@@ -99,7 +99,9 @@ LocalizationRun Localize(uint64_t seed) {
       }
     }
     const std::span<const LandmarkObservation> observations(seen, static_cast<std::size_t>(count));
-    localizer.Update(u, observations);
+    Observations seen_now;
+    seen_now.landmarks = observations;
+    localizer.Update(u, seen_now);
     const double error = std::hypot(localizer.pose().x - truth.x, localizer.pose().y - truth.y);
     if (frame >= 300 && run.recovered_after_s < 0 && error < 0.3) run.recovered_after_s = (frame - 300) / 30.0;
     run.final_error = error;
