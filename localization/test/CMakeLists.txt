@@ -6,3 +6,4 @@ uchile_add_test(single_landmark_test SOURCES single_landmark_test.cc LABELS loca
 uchile_add_test(monte_carlo_test SOURCES monte_carlo_test.cc LABELS localization unit LIBS uchile_localization)
 uchile_add_test(ball_ekf_test SOURCES ball_ekf_test.cc LABELS localization unit LIBS uchile_localization)
 uchile_add_test(line_model_test SOURCES line_model_test.cc LABELS localization unit LIBS uchile_localization)
+uchile_add_test(monte_carlo_lines_test SOURCES monte_carlo_lines_test.cc LABELS localization unit LIBS uchile_localization)
