@@ -72,17 +72,25 @@ LineModel::LineModel(const FieldSpec& f, const Params& params) : cell_(params.ce
     add(goal, x_back, -half, x_back, half);  // back wall, inner face
   }
 
-  for (Table& table : tables_) Build(&table);
+  cells_per_table_ = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  cells_.resize(kLineClasses * cells_per_table_);
+  x0f_ = static_cast<float>(x0_);
+  y0f_ = static_cast<float>(y0_);
+  inv_cellf_ = static_cast<float>(inv_cell_);
+  max_ixf_ = static_cast<float>(nx_) - 0.5f;
+  max_iyf_ = static_cast<float>(ny_) - 0.5f;
+  nxf_ = static_cast<float>(nx_);
+  cells_per_tablef_ = static_cast<float>(cells_per_table_);
+  for (const LineClass c : {LineClass::kField, LineClass::kYellowGoal, LineClass::kSkyblueGoal}) Build(c);
 }
 
-void LineModel::Build(Table* table) const {
-  table->cells.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
-  const auto c = static_cast<LineClass>(table - tables_.data());
+void LineModel::Build(LineClass c) {
   for (int iy = 0; iy < ny_; ++iy) {
     for (int ix = 0; ix < nx_; ++ix) {
       const Eigen::Vector2d centre(x0_ + (ix + 0.5) * cell_, y0_ + (iy + 0.5) * cell_);
       const Eigen::Vector2d q = NearestExact(c, centre);
-      Cell& cell = table->cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
+      Cell& cell = cells_[static_cast<std::size_t>(c) * cells_per_table_ +
+                          static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
       cell.x = static_cast<std::int16_t>(std::lround(q.x() / kUnit));
       cell.y = static_cast<std::int16_t>(std::lround(q.y() / kUnit));
     }
@@ -107,9 +115,7 @@ Eigen::Vector2d LineModel::NearestExact(LineClass c, const Eigen::Vector2d& p_F)
 }
 
 std::size_t LineModel::table_bytes() const {
-  std::size_t bytes = 0;
-  for (const Table& t : tables_) bytes += t.cells.size() * sizeof(Cell);
-  return bytes;
+  return cells_.size() * sizeof(Cell);
 }
 
 void ReadParams(ParamReader& reader, LineModel::Params* params) {

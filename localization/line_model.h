@@ -40,6 +40,7 @@ namespace uchile::localization {
 
 /// The vision's line classes (the values of perception::LineClass and line_point_t).
 enum class LineClass : std::int8_t { kField = 0, kYellowGoal = 1, kSkyblueGoal = 2 };
+// (NearestBatch takes the classes as floats, 0, 1, 2, so that its index arithmetic vectorises.)
 inline constexpr int kLineClasses = 3;
 
 /// One line point seen in this frame: the ray from the camera centre.
@@ -70,15 +71,33 @@ class LineModel {
   /// [m] in F: the model point of class `c` nearest to `p_F` (to the centre of
   /// p_F's cell, the cell clamped to the carpet). O(1).
   Eigen::Vector2d Nearest(LineClass c, double x_F, double y_F) const {
-    const Table& t = tables_[static_cast<std::size_t>(c)];
     int ix = static_cast<int>((x_F - x0_) * inv_cell_);
     int iy = static_cast<int>((y_F - y0_) * inv_cell_);
     ix = ix < 0 ? 0 : (ix >= nx_ ? nx_ - 1 : ix);  // truncation toward zero is fine: negatives clamp to 0
     iy = iy < 0 ? 0 : (iy >= ny_ ? ny_ - 1 : iy);
-    const Cell& cell = t.cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
+    const Cell& cell = cells_[static_cast<std::size_t>(c) * cells_per_table_ +
+                              static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
     return {cell.x * kUnit, cell.y * kUnit};
   }
   Eigen::Vector2d Nearest(LineClass c, const Eigen::Vector2d& p_F) const { return Nearest(c, p_F.x(), p_F.y()); }
+
+  /// Nearest for four points at once (single precision, [m], F): the model
+  /// point of class `table(i)` (0, 1, 2: LineClass's values) nearest to
+  /// (x_F(i), y_F(i)). The cell indices are computed as one SSE packet; the
+  /// reads are one per point.
+  void Nearest4(const Eigen::Array4f& table, const Eigen::Array4f& x_F, const Eigen::Array4f& y_F,
+                Eigen::Array4f* nearest_x_F, Eigen::Array4f* nearest_y_F) const {
+    // Cell coordinates clamped to the carpet and truncated (non-negative: the
+    // floor), then the cell's index, all in floats (exact: fewer than 2^24 cells).
+    const Eigen::Array4f ix = ((x_F - x0f_) * inv_cellf_).max(0.0f).min(max_ixf_).cast<int>().cast<float>();
+    const Eigen::Array4f iy = ((y_F - y0f_) * inv_cellf_).max(0.0f).min(max_iyf_).cast<int>().cast<float>();
+    const Eigen::Array4i index = (table * cells_per_tablef_ + iy * nxf_ + ix).cast<int>();
+    for (int i = 0; i < 4; ++i) {
+      const Cell& cell = cells_[static_cast<std::size_t>(index(i))];
+      (*nearest_x_F)(i) = static_cast<float>(cell.x) * static_cast<float>(kUnit);
+      (*nearest_y_F)(i) = static_cast<float>(cell.y) * static_cast<float>(kUnit);
+    }
+  }
 
   /// [m] in F: the exact nearest point over every segment and circle of class
   /// `c` (brute force: used to build the tables, and by tests).
@@ -101,13 +120,16 @@ class LineModel {
   struct Table {
     std::vector<Segment> segments;
     std::vector<Circle> circles;
-    std::vector<Cell> cells;
   };
-  void Build(Table* table) const;
+  void Build(LineClass c);
 
   double cell_ = 0, inv_cell_ = 0, x0_ = 0, y0_ = 0;
   int nx_ = 0, ny_ = 0;
   std::array<Table, kLineClasses> tables_;
+  std::size_t cells_per_table_ = 0;
+  // The grid in single precision, for Nearest4.
+  float x0f_ = 0, y0f_ = 0, inv_cellf_ = 0, max_ixf_ = 0, max_iyf_ = 0, nxf_ = 0, cells_per_tablef_ = 0;
+  std::vector<Cell> cells_;  // the three tables one after the other, rows of +x, from the origin
 };
 
 void ReadParams(ParamReader& reader, LineModel::Params* params);

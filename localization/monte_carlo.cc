@@ -10,19 +10,31 @@ namespace {
 constexpr double kHalfPi = 1.57079632679489661923;
 constexpr double kPiValue = 3.14159265358979323846;
 
-// atan2 to within 3.1e-5 rad: an odd polynomial in t = min/max of |y|, |x| on
-// [0, 1] (least-squares fit of atan made for this file), folded into the
-// octant. The line weights need about 1e-3 rad; std::atan2 costs several times more.
+// atan on [-1, 1] to within 2e-4 rad: an odd polynomial (a least-squares fit
+// of atan made for this file). The weights need about 1e-3 rad (g's sigmas
+// are at most 10 / rad^2); std::atan2 costs several times more.
+inline double AtanUnit(double t) {
+  const double t2 = t * t;
+  return t * (0.9993156814634467 + t2 * (-0.32227705135811413 + t2 * (0.1490078964523641 + t2 * -0.04084601619082407)));
+}
+
+// atan2 to within 2e-4 rad: AtanUnit of min/max of |y|, |x|, folded into the
+// octant by arithmetic rather than branches (the octant of a wrong
+// individual's direction is unpredictable).
 inline double FastAtan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
-  const double big = ax > ay ? ax : ay, small = ax > ay ? ay : ax;
-  if (big == 0) return 0;
-  const double t = small / big, t2 = t * t;
-  double r = t * (0.9998831905857459 +
-                  t2 * (-0.3305963730391594 + t2 * (0.18143708910956324 + t2 * (-0.08715035348974735 + t2 * 0.021855041409046386))));
-  if (ay > ax) r = kHalfPi - r;
-  if (x < 0) r = kPiValue - r;
-  return y < 0 ? -r : r;
+  const double big = std::max(ax, ay), small = std::min(ax, ay);
+  double r = AtanUnit(small / std::max(big, 1e-300));
+  const double steep = static_cast<double>(ay > ax), behind = static_cast<double>(x < 0);
+  r += steep * (kHalfPi - 2 * r);   // pi/2 - r
+  r += behind * (kPiValue - 2 * r);  // pi - r
+  return std::copysign(r, y);
+}
+
+// WrapAngle for angles within 3 pi of the interval (sums of a wrapped angle and a step).
+inline double WrapNear(double a) {
+  a = a > kPiValue ? a - 2 * kPiValue : a;
+  return a <= -kPiValue ? a + 2 * kPiValue : a;
 }
 
 }  // namespace
@@ -46,91 +58,161 @@ MonteCarloLocalizer::MonteCarloLocalizer(const Params& params, std::mt19937_64* 
 
 void MonteCarloLocalizer::Reset(const Pose2& pose) {
   for (Particle& p : particles_) {
-    p.pose = pose;
+    p.pose = {pose.x, pose.y, WrapAngle(pose.theta)};
     p.weight = 1.0 / static_cast<double>(particles_.size());
     p.similarity = 1;
   }
   Estimate();
 }
 
-double MonteCarloLocalizer::LandmarkSimilarity(const Pose2& pose,
-                                               std::span<const LandmarkObservation> landmarks) const {
-  double exponent = 0;
+int MonteCarloLocalizer::SetLandmarks(std::span<const LandmarkObservation> landmarks) {
+  PreparedLandmarks& l = landmarks_;
+  l.count = 0;
   for (const LandmarkObservation& o : landmarks) {
-    const Eigen::Vector2d h = PoseEkf::Measure(pose, o.p_W);
-    const double sigma_d = (o.is_goal ? goal_table_ : landmark_table_).At(o.distance);
-    const double e_d = (h.x() - o.distance) / sigma_d;
-    const double e_o = WrapAngle(h.y() - o.azimuth) / params_.landmark_angle_sigma;
+    if (l.count >= PoseEkf::kMaxObservations) break;
+    const auto i = static_cast<std::size_t>(l.count++);
+    l.x_W[i] = o.p_W.x();
+    l.y_W[i] = o.p_W.y();
+    l.distance[i] = o.distance;
+    l.inv_sigma_d[i] = 1 / (o.is_goal ? goal_table_ : landmark_table_).At(o.distance);  // at the measured distance
+    l.cos_o[i] = std::cos(o.azimuth);
+    l.sin_o[i] = std::sin(o.azimuth);
+  }
+  return l.count;
+}
+
+double MonteCarloLocalizer::LandmarkSimilarity(const Pose2& pose) const {
+  return LandmarkSimilarity(pose, std::cos(pose.theta), std::sin(pose.theta));
+}
+
+double MonteCarloLocalizer::LandmarkSimilarity(const Pose2& pose, double c, double s) const {
+  const PreparedLandmarks& l = landmarks_;
+  const double inv_sigma_o = 1 / params_.landmark_angle_sigma;
+  double exponent = 0;
+  for (int k = 0; k < l.count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    const double dx = l.x_W[i] - pose.x, dy = l.y_W[i] - pose.y;
+    // The measured direction in W: theta + azimuth.
+    const double mx = c * l.cos_o[i] - s * l.sin_o[i], my = s * l.cos_o[i] + c * l.sin_o[i];
+    const double e_d = (std::sqrt(dx * dx + dy * dy) - l.distance[i]) * l.inv_sigma_d[i];
+    const double e_o = FastAtan2(mx * dy - my * dx, mx * dx + my * dy) * inv_sigma_o;  // h_o - o, wrapped
     exponent += e_d * e_d + e_o * e_o;  // eq. (13), squared
   }
   return std::exp(-exponent);
 }
 
 int MonteCarloLocalizer::SetLines(std::span<const LineObservation> lines, const Eigen::Vector3d& p_RC) {
-  num_lines_ = 0;
+  PreparedLines& l = lines_;
+  l.count = l.field_count = l.blocks = 0;
   p_RC_ = p_RC;
   const double height = p_RC.z();
   if (line_model_ == nullptr || !(height > 0)) return 0;
   for (const LineObservation& o : lines) {
-    if (num_lines_ >= kMaxLinePoints) break;
+    if (l.count >= kMaxLinePoints) break;
     if (!(o.beta > params_.line_min_beta) || o.beta >= kHalfPi) continue;
-    // The measured ray meets the ground `range` from the camera's foot (independent of the individual).
-    PreparedLine& l = lines_[static_cast<std::size_t>(num_lines_++)];
-    l.line_class = o.line_class;
-    l.cos_a = std::cos(o.alpha);
-    l.sin_a = std::sin(o.alpha);
-    l.range = height / std::tan(o.beta);
-    l.x_R = p_RC.x() + l.range * l.cos_a;
-    l.y_R = p_RC.y() + l.range * l.sin_a;
+    // The measured ray meets the ground `range` from the camera's foot (the same for every individual).
+    const auto i = static_cast<std::size_t>(l.count++);
+    const double cos_a = std::cos(o.alpha), sin_a = std::sin(o.alpha), range = height / std::tan(o.beta);
+    const bool field = o.line_class == LineClass::kField;
+    l.field_count += field ? 1 : 0;
+    l.table[i] = static_cast<float>(static_cast<int>(o.line_class));
+    l.x_R[i] = static_cast<float>(p_RC.x() + range * cos_a);
+    l.y_R[i] = static_cast<float>(p_RC.y() + range * sin_a);
+    l.cos_a[i] = static_cast<float>(cos_a);
+    l.sin_a[i] = static_cast<float>(sin_a);
+    l.range[i] = static_cast<float>(range);
+    l.field[i] = field ? 1.0f : 0.0f;
+    l.goal[i] = field ? 0.0f : 1.0f;
   }
-  return num_lines_;
+  // Padding up to a whole block: a point 1 m ahead that weighs nothing.
+  l.blocks = (l.count + 3) / 4;
+  for (auto i = static_cast<std::size_t>(l.count); i < static_cast<std::size_t>(4 * l.blocks); ++i) {
+    l.table[i] = 0;
+    l.x_R[i] = 1;
+    l.y_R[i] = 0;
+    l.cos_a[i] = 1;
+    l.sin_a[i] = 0;
+    l.range[i] = 1;
+    l.field[i] = l.goal[i] = 0;
+  }
+  return l.count;
 }
 
 MonteCarloLocalizer::LineSimilarity MonteCarloLocalizer::LineSimilarities(const Pose2& pose) const {
+  return LineSimilarities(pose, std::cos(pose.theta), std::sin(pose.theta));
+}
+
+namespace {
+
+// AtanUnit of a packet, in single precision.
+inline Eigen::Array4f AtanUnit4(const Eigen::Array4f& t) {
+  const Eigen::Array4f t2 = t * t;
+  return t * (0.99931568f + t2 * (-0.32227705f + t2 * (0.14900790f + t2 * -0.04084602f)));
+}
+
+}  // namespace
+
+MonteCarloLocalizer::LineSimilarity MonteCarloLocalizer::LineSimilarities(const Pose2& pose, double c,
+                                                                          double s) const {
+  using Array4 = Eigen::Array4f;
+  using Map4 = Eigen::Map<const Array4, Eigen::Aligned16>;
   LineSimilarity out;
-  if (num_lines_ == 0) return out;
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const double flip = params_.opponent_goal_skyblue ? 1.0 : -1.0;  // p_F = flip p_W
-  const double height = p_RC_.z(), height2 = height * height;
-  const double sigma_a = params_.line_alpha_sigma, sigma_b = params_.line_beta_sigma;
-  double exponent[2] = {0, 0};  // field, goal
-  int count[2] = {0, 0};
-  for (int i = 0; i < num_lines_; ++i) {
-    const PreparedLine& l = lines_[static_cast<std::size_t>(i)];
-    // The measured point on the field, from this individual: R -> W -> F.
-    const double x_W = pose.x + c * l.x_R - s * l.y_R, y_W = pose.y + s * l.x_R + c * l.y_R;
-    const Eigen::Vector2d m_F = line_model_->Nearest(l.line_class, flip * x_W, flip * y_W);
-    // The model point back in R, then seen from the camera.
-    const double dx = flip * m_F.x() - pose.x, dy = flip * m_F.y() - pose.y;
-    const double vx = c * dx + s * dy - p_RC_.x(), vy = -s * dx + c * dy - p_RC_.y();
-    const double range_h = std::sqrt(vx * vx + vy * vy);
-    // alpha_m - alpha_h: the angle from the expected direction to the measured one.
-    const double d_alpha = FastAtan2(l.sin_a * vx - l.cos_a * vy, l.cos_a * vx + l.sin_a * vy);
-    // beta_m - beta_h = atan(h / r_m) - atan(h / r_h), as one arc tangent.
-    const double d_beta = FastAtan2(height * (range_h - l.range), l.range * range_h + height2);
-    const int k = l.line_class == LineClass::kField ? 0 : 1;
-    exponent[k] += sigma_a * d_alpha * d_alpha + sigma_b * d_beta * d_beta;  // eq. (15), both factors of eq. (14)
-    ++count[k];
+  const PreparedLines& l = lines_;
+  if (l.count == 0) return out;
+  const float flip = params_.opponent_goal_skyblue ? 1.0f : -1.0f;  // p_F = flip p_W
+  const float cf = static_cast<float>(c), sf = static_cast<float>(s);
+  const float px = static_cast<float>(pose.x), py = static_cast<float>(pose.y);
+  // The camera's foot in W.
+  const float cam_x = static_cast<float>(pose.x + c * p_RC_.x() - s * p_RC_.y());
+  const float cam_y = static_cast<float>(pose.y + s * p_RC_.x() + c * p_RC_.y());
+  const float h = static_cast<float>(p_RC_.z()), h2 = h * h;
+  const float sigma_a = static_cast<float>(params_.line_alpha_sigma), sigma_b = static_cast<float>(params_.line_beta_sigma);
+  Array4 field_exponent = Array4::Zero(), goal_exponent = Array4::Zero();
+  for (int b = 0; b < l.blocks; ++b) {
+    const auto o = static_cast<std::size_t>(4 * b);
+    const Map4 x_R(&l.x_R[o]), y_R(&l.y_R[o]), cos_a(&l.cos_a[o]), sin_a(&l.sin_a[o]), range(&l.range[o]);
+    // The measured points on the field from this individual (R -> W -> F) and
+    // their classes' nearest model points (Fig. 6's LUTs).
+    const Array4 x_F = flip * (px + cf * x_R - sf * y_R), y_F = flip * (py + sf * x_R + cf * y_R);
+    Array4 m_x, m_y;
+    line_model_->Nearest4(Map4(&l.table[o]), x_F, y_F, &m_x, &m_y);
+    // The model points seen from the individual's camera, in R's axes.
+    const Array4 dx = flip * m_x - cam_x, dy = flip * m_y - cam_y;
+    const Array4 vx = cf * dx + sf * dy, vy = cf * dy - sf * dx;
+    const Array4 range_h = (vx * vx + vy * vy).sqrt();
+    // alpha_m - alpha_h by its half-angle tangent, sin / (1 + cos) of the angle
+    // from the expected direction to the measured one, clamped to [-1, 1], i.e.
+    // |alpha_m - alpha_h| to pi/2 (g's factor then e^-2.5 or less).
+    const Array4 cross = sin_a * vx - cos_a * vy, dot = cos_a * vx + sin_a * vy;
+    const Array4 d_alpha = 2.0f * AtanUnit4((cross / (range_h + dot).max(1e-6f)).max(-1.0f).min(1.0f));
+    // beta_m - beta_h = atan(h / r_m) - atan(h / r_h) as one arc tangent, its
+    // argument clamped to [-1, 1], i.e. |beta_m - beta_h| to pi/4 (g's factor
+    // then e^-6.2 or less). Both caps: docs/decisions/0007.
+    const Array4 d_beta = AtanUnit4((h * (range_h - range) / (range * range_h + h2)).max(-1.0f).min(1.0f));
+    // eq. (15), both factors of eq. (14), as exponents.
+    const Array4 e = sigma_a * d_alpha.square() + sigma_b * d_beta.square();
+    field_exponent += e * Map4(&l.field[o]);
+    goal_exponent += e * Map4(&l.goal[o]);
   }
   // The product over the points of a kind: one exponential of the summed exponents.
-  out.field_points = count[0];
-  out.goal_points = count[1];
-  if (count[0] > 0) out.field = std::exp(-exponent[0]);
-  if (count[1] > 0) out.goal = std::exp(-exponent[1]);
+  out.field_points = l.field_count;
+  out.goal_points = l.count - l.field_count;
+  if (out.field_points > 0) out.field = std::exp(-static_cast<double>(field_exponent.sum()));
+  if (out.goal_points > 0) out.goal = std::exp(-static_cast<double>(goal_exponent.sum()));
   return out;
 }
 
-double MonteCarloLocalizer::Similarity(const Pose2& pose, double last,
-                                       std::span<const LandmarkObservation> landmarks) const {
+double MonteCarloLocalizer::Similarity(const Pose2& pose, double last) const {
   // eq. (16)-(17): each kind seen moves the weight toward its q by at most +u / -d,
   // every change measured from the last weight (docs/decisions/0007).
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   double next = last;
-  if (!landmarks.empty()) {
-    const double q = LandmarkSimilarity(pose, landmarks);
+  if (landmarks_.count > 0) {
+    const double q = LandmarkSimilarity(pose, c, s);
     next += std::clamp(q - last, -params_.landmark_decrement, params_.landmark_increment);
   }
-  if (num_lines_ > 0) {
-    const LineSimilarity q = LineSimilarities(pose);
+  if (lines_.count > 0) {
+    const LineSimilarity q = LineSimilarities(pose, c, s);
     if (q.field_points > 0) {
       next += std::clamp(q.field - last, -params_.field_line_decrement, params_.field_line_increment);
     }
@@ -195,7 +277,7 @@ void MonteCarloLocalizer::Estimate() {
   estimate_ = {x / total, y / total, std::atan2(s, c)};
   double spread = 0;
   for (const Particle& p : particles_) {
-    const double dt = WrapAngle(estimate_.theta - p.pose.theta);
+    const double dt = WrapNear(estimate_.theta - p.pose.theta);
     spread += p.weight * ((estimate_.x - p.pose.x) * (estimate_.x - p.pose.x) +
                           (estimate_.y - p.pose.y) * (estimate_.y - p.pose.y) + params_.dispersion_heading_weight * dt * dt);
   }
@@ -204,22 +286,27 @@ void MonteCarloLocalizer::Estimate() {
 
 void MonteCarloLocalizer::Update(const Pose2& u, const Observations& observations, const Pose2& ekf,
                                  const Pose2& single_landmark) {
-  const std::span<const LandmarkObservation> landmarks = observations.landmarks;
-  // 1. Motion model, eq. (12): the step's noise along and across the robot (decision 0007).
+  // 1. Motion model, eq. (12): the step's noise along and across the robot
+  // (decision 0007), i.e. p o u o noise, with u o noise formed in R.
   const double travelled = std::hypot(u.x, u.y);
+  const double cu = std::cos(u.theta), su = std::sin(u.theta);
+  const double noise_theta = params_.motion_theta_per_m * travelled + params_.motion_theta * std::abs(u.theta);
   for (Particle& p : particles_) {
-    const Pose2 noise{params_.motion_x * travelled * Uniform(), params_.motion_y * travelled * Uniform(),
-                      (params_.motion_theta_per_m * travelled + params_.motion_theta * std::abs(u.theta)) * Uniform()};
-    p.pose = Compose(Compose(p.pose, u), noise);
+    const double nx = params_.motion_x * travelled * Uniform(), ny = params_.motion_y * travelled * Uniform();
+    const double nt = noise_theta * Uniform();
+    const double vx = u.x + cu * nx - su * ny, vy = u.y + su * nx + cu * ny;
+    const double c = std::cos(p.pose.theta), s = std::sin(p.pose.theta);
+    p.pose = {p.pose.x + c * vx - s * vy, p.pose.y + s * vx + c * vy, WrapNear(WrapNear(p.pose.theta + u.theta) + nt)};
   }
-  SetLines(observations.lines, observations.p_RC);
-  if (!landmarks.empty() || num_lines_ > 0) {
+  const int landmarks = SetLandmarks(observations.landmarks);
+  const int lines = SetLines(observations.lines, observations.p_RC);
+  if (landmarks > 0 || lines > 0) {
     // 2-3. Observation model and limited weight changes, eq. (13)-(17).
-    for (Particle& p : particles_) p.similarity = Similarity(p.pose, p.similarity, landmarks);
+    for (Particle& p : particles_) p.similarity = Similarity(p.pose, p.similarity);
     // 4. Sensor resetting: the EKF's solution, two variations of it, the single
     // landmark's; only when landmarks corrected them this frame. A newcomer's
     // landmark similarity is its starting weight, the lines then move it as any other's.
-    if (!landmarks.empty()) {
+    if (landmarks > 0) {
       const Pose2 resets[] = {ekf,
                               {ekf.x + params_.reset_variation_xy * Uniform(), ekf.y + params_.reset_variation_xy * Uniform(),
                                WrapAngle(ekf.theta + params_.reset_variation_theta * Uniform())},
@@ -229,8 +316,8 @@ void MonteCarloLocalizer::Update(const Pose2& u, const Observations& observation
       for (const Pose2& pose : resets) {
         Particle newcomer;
         newcomer.pose = pose;
-        const double q = LandmarkSimilarity(pose, landmarks);
-        newcomer.similarity = num_lines_ > 0 ? Similarity(pose, q, landmarks) : q;
+        const double q = LandmarkSimilarity(pose);
+        newcomer.similarity = lines > 0 ? Similarity(pose, q) : q;
         Insert(newcomer);
       }
     }
@@ -246,7 +333,7 @@ void MonteCarloLocalizer::Update(const Pose2& u, const Observations& observation
       const double reach = 1 - std::clamp(p.similarity, 0.0, 1.0);
       p.pose.x += params_.mutation_x * reach * Uniform();
       p.pose.y += params_.mutation_y * reach * Uniform();
-      p.pose.theta = WrapAngle(p.pose.theta + params_.mutation_theta * reach * Uniform());
+      p.pose.theta = WrapNear(p.pose.theta + params_.mutation_theta * reach * Uniform());
     }
   }
   for (Particle& p : particles_) {  // nobody leaves the carpet

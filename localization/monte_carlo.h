@@ -107,22 +107,30 @@ class MonteCarloLocalizer {
   double dispersion() const { return dispersion_; }  ///< [m], eq. (23)
   const std::vector<Particle>& particles() const { return particles_; }
 
-  /// eq. (13) with squares: exp(-sum (dh_d/sigma_d)^2 - sum (dh_o/sigma_o)^2), in 0..1.
-  double LandmarkSimilarity(const Pose2& pose, std::span<const LandmarkObservation> landmarks) const;
-  /// Eq. (14)-(15) for this frame's line points (set by SetLines) seen from
-  /// `pose`: q_field and q_goal, each the product over the points of its kind
-  /// (1 when there are none).
+  // The observation model, for one frame: Set* prepare the frame's
+  // observations once (what does not depend on the individual), then the
+  // similarities are evaluated per individual.
+
+  /// Prepares the frame's landmarks (at most PoseEkf::kMaxObservations, more
+  /// are ignored); returns how many are used.
+  int SetLandmarks(std::span<const LandmarkObservation> landmarks);
+  /// Prepares the frame's line points (at most kMaxLinePoints, the first ones;
+  /// those less than line_min_beta below the horizon dropped; none without a
+  /// line model or a camera above the ground); returns how many are used.
+  int SetLines(std::span<const LineObservation> lines, const Eigen::Vector3d& p_RC);
+  /// eq. (13) with squares for the landmarks of SetLandmarks:
+  /// exp(-sum (dh_d/sigma_d)^2 - sum (dh_o/sigma_o)^2), in 0..1 (1 if none).
+  double LandmarkSimilarity(const Pose2& pose) const;
+  /// Eq. (14)-(15) for the line points of SetLines seen from `pose`: q_field
+  /// and q_goal, each the product over the points of its kind (1 when none).
   struct LineSimilarity {
     double field = 1, goal = 1;
     int field_points = 0, goal_points = 0;
   };
   LineSimilarity LineSimilarities(const Pose2& pose) const;
-  /// Prepares the frame's line points (at most kMaxLinePoints, those above
-  /// line_min_beta dropped); returns how many are used.
-  int SetLines(std::span<const LineObservation> lines, const Eigen::Vector3d& p_RC);
-  /// Eq. (16)-(17): the similarity after this frame from `last`, with the
-  /// landmark similarity of `landmarks` and the lines of SetLines.
-  double Similarity(const Pose2& pose, double last, std::span<const LandmarkObservation> landmarks) const;
+  /// Eq. (16)-(17): the similarity after this frame from `last`, for the
+  /// prepared landmarks and lines.
+  double Similarity(const Pose2& pose, double last) const;
 
   /// The circular mean of eq. (22), weighted.
   static double CircularMean(std::span<const double> angles, std::span<const double> weights);
@@ -135,19 +143,35 @@ class MonteCarloLocalizer {
   void Resample();
   void Estimate();
 
-  // One line point of this frame, prepared once for every individual.
-  struct PreparedLine {
-    LineClass line_class;
-    double x_R, y_R;       // [m] the measured point on the ground, in R
-    double cos_a, sin_a;   // the measured direction alpha_m
-    double range;          // [m] from the camera's foot to the measured point
+  // This frame's observations, prepared once for every individual (structure
+  // of arrays, so that the per-individual loops stream through them).
+  struct PreparedLandmarks {
+    int count = 0;
+    std::array<double, PoseEkf::kMaxObservations> x_W{}, y_W{};  // [m] the landmark
+    std::array<double, PoseEkf::kMaxObservations> distance{};    // [m] measured
+    std::array<double, PoseEkf::kMaxObservations> inv_sigma_d{}; // [1/m] Table 1 at the measured distance
+    std::array<double, PoseEkf::kMaxObservations> cos_o{}, sin_o{};  // the measured azimuth
   };
+  // Single precision (0.5 um at 3 m), padded to whole blocks of four points
+  // (the padding weighs nothing), so that the per-individual arithmetic runs
+  // as SSE packets of four.
+  struct PreparedLines {
+    int count = 0, field_count = 0, blocks = 0;
+    alignas(16) std::array<float, kMaxLinePoints> table{};  // the class as 0, 1, 2, for LineModel::Nearest4
+    alignas(16) std::array<float, kMaxLinePoints> x_R{}, y_R{};   // [m] the measured point on the ground, in R
+    alignas(16) std::array<float, kMaxLinePoints> cos_a{}, sin_a{};  // the measured direction alpha_m
+    alignas(16) std::array<float, kMaxLinePoints> range{};  // [m] from the camera's foot to the measured point
+    alignas(16) std::array<float, kMaxLinePoints> field{}, goal{};  // 1 for a point of the kind, else 0
+  };
+  static_assert(kMaxLinePoints % 4 == 0);
+  double LandmarkSimilarity(const Pose2& pose, double c, double s) const;
+  LineSimilarity LineSimilarities(const Pose2& pose, double c, double s) const;
 
   Params params_;
   std::mt19937_64* rng_;
   const LineModel* line_model_;
-  std::array<PreparedLine, kMaxLinePoints> lines_{};
-  int num_lines_ = 0;
+  PreparedLandmarks landmarks_;
+  PreparedLines lines_;
   Eigen::Vector3d p_RC_ = Eigen::Vector3d::Zero();
   DispersionTable landmark_table_, goal_table_;
   std::vector<Particle> particles_, scratch_;
