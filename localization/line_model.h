@@ -30,8 +30,13 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "common/config.h"
 #include "common/field.h"
@@ -40,7 +45,6 @@ namespace uchile::localization {
 
 /// The vision's line classes (the values of perception::LineClass and line_point_t).
 enum class LineClass : std::int8_t { kField = 0, kYellowGoal = 1, kSkyblueGoal = 2 };
-// (NearestBatch takes the classes as floats, 0, 1, 2, so that its index arithmetic vectorises.)
 inline constexpr int kLineClasses = 3;
 
 /// One line point seen in this frame: the ray from the camera centre.
@@ -88,7 +92,27 @@ class LineModel {
   void Nearest4(const Eigen::Array4f& table, const Eigen::Array4f& x_F, const Eigen::Array4f& y_F,
                 Eigen::Array4f* nearest_x_F, Eigen::Array4f* nearest_y_F) const {
     // Cell coordinates clamped to the carpet and truncated (non-negative: the
-    // floor), then the cell's index, all in floats (exact: fewer than 2^24 cells).
+    // floor), then the cell's index, in floats (exact: fewer than 2^24 cells).
+#if defined(__SSE2__)
+    const __m128 inv = _mm_set1_ps(inv_cellf_), zero = _mm_setzero_ps();
+    const __m128 fx = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(x_F.data()), _mm_set1_ps(x0f_)), inv), zero),
+                                 _mm_set1_ps(max_ixf_));
+    const __m128 fy = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(y_F.data()), _mm_set1_ps(y0f_)), inv), zero),
+                                 _mm_set1_ps(max_iyf_));
+    const __m128 ix = _mm_cvtepi32_ps(_mm_cvttps_epi32(fx)), iy = _mm_cvtepi32_ps(_mm_cvttps_epi32(fy));
+    const __m128 cell = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(table.data()), _mm_set1_ps(cells_per_tablef_)),
+                                   _mm_add_ps(_mm_mul_ps(iy, _mm_set1_ps(nxf_)), ix));
+    alignas(16) std::int32_t index[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(index), _mm_cvttps_epi32(cell));
+    // One 32-bit read per point (x in the low half, y in the high), then both
+    // halves sign-extended and scaled four at a time.
+    std::int32_t word[4];
+    for (int i = 0; i < 4; ++i) std::memcpy(&word[i], &cells_[static_cast<std::size_t>(index[i])], sizeof(Cell));
+    const __m128i w = _mm_set_epi32(word[3], word[2], word[1], word[0]);
+    const __m128 unit = _mm_set1_ps(static_cast<float>(kUnit));
+    _mm_storeu_ps(nearest_x_F->data(), _mm_mul_ps(_mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(w, 16), 16)), unit));
+    _mm_storeu_ps(nearest_y_F->data(), _mm_mul_ps(_mm_cvtepi32_ps(_mm_srai_epi32(w, 16)), unit));
+#else
     const Eigen::Array4f ix = ((x_F - x0f_) * inv_cellf_).max(0.0f).min(max_ixf_).cast<int>().cast<float>();
     const Eigen::Array4f iy = ((y_F - y0f_) * inv_cellf_).max(0.0f).min(max_iyf_).cast<int>().cast<float>();
     const Eigen::Array4i index = (table * cells_per_tablef_ + iy * nxf_ + ix).cast<int>();
@@ -97,6 +121,7 @@ class LineModel {
       (*nearest_x_F)(i) = static_cast<float>(cell.x) * static_cast<float>(kUnit);
       (*nearest_y_F)(i) = static_cast<float>(cell.y) * static_cast<float>(kUnit);
     }
+#endif
   }
 
   /// [m] in F: the exact nearest point over every segment and circle of class
@@ -117,6 +142,7 @@ class LineModel {
   struct Cell {
     std::int16_t x = 0, y = 0;  ///< in kUnit, F
   };
+  static_assert(sizeof(Cell) == 4, "Nearest4 reads a cell as one 32-bit word");
   struct Table {
     std::vector<Segment> segments;
     std::vector<Circle> circles;

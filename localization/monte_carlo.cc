@@ -234,14 +234,20 @@ double MonteCarloLocalizer::CircularMean(std::span<const double> angles, std::sp
 
 void MonteCarloLocalizer::Insert(const Particle& newcomer) {
   // Fig. 7: draw individuals until one weighs no more than the newcomer; bounded,
-  // then the lightest is replaced.
+  // then the lightest is replaced. When nobody weighs no more than the newcomer
+  // the 4N draws must all fail: the lightest is replaced without drawing (the
+  // same outcome, without 4N draws from the generator).
   const auto n = static_cast<int>(particles_.size());
-  std::uniform_int_distribution<int> pick(0, n - 1);
-  for (int attempt = 0; attempt < 4 * n; ++attempt) {
-    Particle& candidate = particles_[static_cast<std::size_t>(pick(*rng_))];
-    if (newcomer.similarity >= candidate.similarity) {
-      candidate = newcomer;
-      return;
+  bool any = false;
+  for (const Particle& p : particles_) any = any || newcomer.similarity >= p.similarity;
+  if (any) {
+    std::uniform_int_distribution<int> pick(0, n - 1);
+    for (int attempt = 0; attempt < 4 * n; ++attempt) {
+      Particle& candidate = particles_[static_cast<std::size_t>(pick(*rng_))];
+      if (newcomer.similarity >= candidate.similarity) {
+        candidate = newcomer;
+        return;
+      }
     }
   }
   *std::min_element(particles_.begin(), particles_.end(),
