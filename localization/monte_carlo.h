@@ -13,14 +13,19 @@
 //      are compared: g(alpha_m, alpha_h, 1) g(beta_m, beta_h, 10), angles in
 //      radians, g = exp(-sigma (m - h)^2). q_field is the product over the
 //      frame's field-line points, q_goal over its goal-line points of either
-//      goal (docs/decisions/0007, readings 15-17);
+//      goal, each as one exponential of the summed exponents; |alpha_m -
+//      alpha_h| capped at pi/2 and |beta_m - beta_h| at pi/4 per point
+//      (docs/decisions/0007, readings 15-19);
 //   3. weights move toward each q by at most +u / -d per frame, eq. (16)-(17),
 //      every change measured from the last weight and the changes summed
 //      (u = 0.1, d = 0.05 for landmarks; 0.02, 0.01 for field and for goal lines);
-//   4. sensor resetting: three individuals from the EKF (its solution and two
-//      small variations) and one from single-landmark localization, weighed by
-//      the same model and inserted by the algorithm of Fig. 7 (a random
-//      individual is replaced if the newcomer weighs at least as much);
+//   4. sensor resetting, on frames with landmarks (only they correct the EKF
+//      and single-landmark localization): three individuals from the EKF (its
+//      solution and two small variations) and one from single-landmark
+//      localization, weighed by the same model (their landmark similarity is
+//      their starting weight, the frame's lines then move it) and inserted by
+//      the algorithm of Fig. 7 (a random individual is replaced if the
+//      newcomer weighs at least as much);
 //   5. normalisation, eq. (18), and re-sampling (Fig. 8's intent: systematic
 //      re-sampling, docs/decisions/0007);
 //   6. local mutation, eq. (19): each individual moved at random by up to
@@ -29,7 +34,11 @@
 //      and the dispersion of eq. (23), the belief strategy reads.
 // Frames: individuals and landmark places in W; the line model in F
 // (Params::opponent_goal_skyblue says whether W = F or W = F turned by pi).
-// At most kMaxLinePoints line points per frame are used (the first ones).
+// At most kMaxLinePoints (64) line points per frame are used (the first
+// ones), at most PoseEkf::kMaxObservations (8) landmarks.
+// Cost (tests/benchmark/localization_benchmark.cc): 50 individuals, 3
+// landmarks and 20 line points, about 12 us a frame; the line terms run four
+// points per SSE packet, their arc tangents a polynomial within 2e-4 rad.
 //
 // Randomness: only from the generator passed in (seeded by the caller).
 // Allocation: none after construction.
