@@ -59,8 +59,9 @@ namespace uchile::localization {
 struct Observations {
   std::span<const LandmarkObservation> landmarks;  ///< beacons and goals
   std::span<const LineObservation> lines;          ///< line points (rays from the camera)
-  /// [m] the camera centre in R at exposure (x, y, height above the ground).
-  Eigen::Vector3d p_RC = Eigen::Vector3d(0, 0, 0.25);
+  /// [m] the camera centre in R at exposure (x, y, height above the ground);
+  /// line points are used only with a camera above the ground.
+  Eigen::Vector3d p_RC = Eigen::Vector3d::Zero();
 };
 
 class MonteCarloLocalizer {
