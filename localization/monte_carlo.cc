@@ -109,13 +109,15 @@ int MonteCarloLocalizer::SetLines(std::span<const LineObservation> lines, const 
   if (line_model_ == nullptr || !(height > 0)) return 0;
   for (const LineObservation& o : lines) {
     if (l.count >= kMaxLinePoints) break;
-    if (!(o.beta > params_.line_min_beta) || o.beta >= kHalfPi) continue;
+    if (!(o.beta > params_.line_min_beta) || o.beta >= kHalfPi || !std::isfinite(o.alpha)) continue;
+    const auto table = static_cast<int>(o.line_class);
+    if (table < 0 || table >= kLineClasses) continue;  // not a class of the vision's: never trusted
     // The measured ray meets the ground `range` from the camera's foot (the same for every individual).
     const auto i = static_cast<std::size_t>(l.count++);
     const double cos_a = std::cos(o.alpha), sin_a = std::sin(o.alpha), range = height / std::tan(o.beta);
     const bool field = o.line_class == LineClass::kField;
     l.field_count += field ? 1 : 0;
-    l.table[i] = static_cast<float>(static_cast<int>(o.line_class));
+    l.table[i] = static_cast<float>(table);
     l.x_R[i] = static_cast<float>(p_RC.x() + range * cos_a);
     l.y_R[i] = static_cast<float>(p_RC.y() + range * sin_a);
     l.cos_a[i] = static_cast<float>(cos_a);

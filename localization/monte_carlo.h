@@ -125,8 +125,9 @@ class MonteCarloLocalizer {
   /// are ignored); returns how many are used.
   int SetLandmarks(std::span<const LandmarkObservation> landmarks);
   /// Prepares the frame's line points (at most kMaxLinePoints, the first ones;
-  /// those less than line_min_beta below the horizon dropped; none without a
-  /// line model or a camera above the ground); returns how many are used.
+  /// those less than line_min_beta below the horizon, with a non-finite alpha
+  /// or an unknown class dropped; none without a line model or a camera above
+  /// the ground); returns how many are used.
   int SetLines(std::span<const LineObservation> lines, const Eigen::Vector3d& p_RC);
   /// eq. (13) with squares for the landmarks of SetLandmarks:
   /// exp(-sum (dh_d/sigma_d)^2 - sum (dh_o/sigma_o)^2), in 0..1 (1 if none).

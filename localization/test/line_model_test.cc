@@ -146,7 +146,7 @@ TEST(LineSimilarityTest, GoalLinePointsFavourTheTruePoseAndNotTheMirroredOne) {
   EXPECT_LT(mcl.LineSimilarities({2.15, 0.1, 0.0}).goal, q.goal);
 }
 
-TEST(LineSimilarityTest, WithoutALineModelOrBelowTheHorizonNoPointIsUsed) {
+TEST(LineSimilarityTest, WithoutALineModelOrBelowTheHorizonOrOfNoKnownClassNoPointIsUsed) {
   std::mt19937_64 rng(1);
   MonteCarloLocalizer::Params params;
   MonteCarloLocalizer without(params, &rng);
@@ -154,8 +154,11 @@ TEST(LineSimilarityTest, WithoutALineModelOrBelowTheHorizonNoPointIsUsed) {
   EXPECT_EQ(without.SetLines(seen, {0, 0, 0.25}), 0);
   const LineModel model(Field2005());
   MonteCarloLocalizer with(params, &rng, &model);
-  const LineObservation mixed[] = {{LineClass::kField, 0.1, 0.3}, {LineClass::kField, 0.1, 0.0},
-                                   {LineClass::kField, 0.1, -0.2}};
+  const LineObservation mixed[] = {{LineClass::kField, 0.1, 0.3},
+                                   {LineClass::kField, 0.1, 0.0},
+                                   {LineClass::kField, 0.1, -0.2},
+                                   {static_cast<LineClass>(7), 0.1, 0.3},
+                                   {LineClass::kField, std::nan(""), 0.3}};
   EXPECT_EQ(with.SetLines(mixed, {0, 0, 0.25}), 1);
   std::vector<LineObservation> many(100, LineObservation{LineClass::kField, 0.0, 0.3});
   EXPECT_EQ(with.SetLines(many, {0, 0, 0.25}), MonteCarloLocalizer::kMaxLinePoints);
