@@ -29,7 +29,8 @@ Eigen::Vector2d NearestOnCircle(const LineModel::Circle& c, const Eigen::Vector2
 LineModel::LineModel(const FieldSpec& f, const Params& params) : cell_(params.cell_size) {
   if (!(cell_ > 0)) throw ConfigError(f.source + ": line model cell_size must be positive [m]");
   const double hx = f.length / 2, hy = f.width / 2;
-  const double carpet_hx = hx + f.carpet_beyond_goal_line, carpet_hy = hy + f.carpet_beyond_sideline;
+  const double carpet_hx = hx + f.carpet_beyond_goal_line,
+               carpet_hy = hy + f.carpet_beyond_sideline;
   if (carpet_hx + 4 * cell_ > 32767 * kUnit || carpet_hy + 4 * cell_ > 32767 * kUnit) {
     throw ConfigError(f.source + ": the carpet is too large for the line model's int16 storage");
   }
@@ -53,9 +54,9 @@ LineModel::LineModel(const FieldSpec& f, const Params& params) : cell_(params.ce
   const double py = f.penalty_area_width / 2;
   for (const double side : {-1.0, 1.0}) {
     const double x_front = side * (hx - f.penalty_area_depth);
-    add(field, x_front, -py, x_front, py);    // front
-    add(field, side * hx, py, x_front, py);   // left
-    add(field, side * hx, -py, x_front, -py); // right
+    add(field, x_front, -py, x_front, py);     // front
+    add(field, side * hx, py, x_front, py);    // left
+    add(field, side * hx, -py, x_front, -py);  // right
   }
 
   // Goals: the feet of their walls on the carpet (yellow at -x, sky blue at +x).
@@ -65,9 +66,10 @@ LineModel::LineModel(const FieldSpec& f, const Params& params) : cell_(params.ce
     const double side = c == LineClass::kYellowGoal ? -1.0 : 1.0;
     const double x_mouth = side * hx, x_back = side * (hx + f.goal_depth);
     for (const double y_side : {-1.0, 1.0}) {
-      add(goal, x_mouth, y_side * half, x_back, y_side * half);              // side wall, inner face
-      add(goal, x_mouth, y_side * (half + t), x_back, y_side * (half + t));  // side wall, outer face
-      add(goal, x_mouth, y_side * half, x_mouth, y_side * (half + t));       // post, front face
+      add(goal, x_mouth, y_side * half, x_back, y_side * half);  // side wall, inner face
+      add(goal, x_mouth, y_side * (half + t), x_back,
+          y_side * (half + t));                                         // side wall, outer face
+      add(goal, x_mouth, y_side * half, x_mouth, y_side * (half + t));  // post, front face
     }
     add(goal, x_back, -half, x_back, half);  // back wall, inner face
   }
@@ -81,7 +83,8 @@ LineModel::LineModel(const FieldSpec& f, const Params& params) : cell_(params.ce
   max_iyf_ = static_cast<float>(ny_) - 0.5f;
   nxf_ = static_cast<float>(nx_);
   cells_per_tablef_ = static_cast<float>(cells_per_table_);
-  for (const LineClass c : {LineClass::kField, LineClass::kYellowGoal, LineClass::kSkyblueGoal}) Build(c);
+  for (const LineClass c : {LineClass::kField, LineClass::kYellowGoal, LineClass::kSkyblueGoal})
+    Build(c);
 }
 
 void LineModel::Build(LineClass c) {
@@ -90,7 +93,8 @@ void LineModel::Build(LineClass c) {
       const Eigen::Vector2d centre(x0_ + (ix + 0.5) * cell_, y0_ + (iy + 0.5) * cell_);
       const Eigen::Vector2d q = NearestExact(c, centre);
       Cell& cell = cells_[static_cast<std::size_t>(c) * cells_per_table_ +
-                          static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
+                          static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) +
+                          static_cast<std::size_t>(ix)];
       cell.x = static_cast<std::int16_t>(std::lround(q.x() / kUnit));
       cell.y = static_cast<std::int16_t>(std::lround(q.y() / kUnit));
     }
@@ -114,13 +118,12 @@ Eigen::Vector2d LineModel::NearestExact(LineClass c, const Eigen::Vector2d& p_F)
   return best;
 }
 
-std::size_t LineModel::table_bytes() const {
-  return cells_.size() * sizeof(Cell);
-}
+std::size_t LineModel::table_bytes() const { return cells_.size() * sizeof(Cell); }
 
 void ReadParams(ParamReader& reader, LineModel::Params* params) {
   reader.Read("cell_size", &params->cell_size);
-  if (!(params->cell_size > 0)) throw ConfigError(reader.Where("cell_size") + ": must be positive [m]");
+  if (!(params->cell_size > 0))
+    throw ConfigError(reader.Where("cell_size") + ": must be positive [m]");
 }
 
 }  // namespace uchile::localization

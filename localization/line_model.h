@@ -77,13 +77,18 @@ class LineModel {
   Eigen::Vector2d Nearest(LineClass c, double x_F, double y_F) const {
     int ix = static_cast<int>((x_F - x0_) * inv_cell_);
     int iy = static_cast<int>((y_F - y0_) * inv_cell_);
-    ix = ix < 0 ? 0 : (ix >= nx_ ? nx_ - 1 : ix);  // truncation toward zero is fine: negatives clamp to 0
+    ix = ix < 0
+             ? 0
+             : (ix >= nx_ ? nx_ - 1 : ix);  // truncation toward zero is fine: negatives clamp to 0
     iy = iy < 0 ? 0 : (iy >= ny_ ? ny_ - 1 : iy);
     const Cell& cell = cells_[static_cast<std::size_t>(c) * cells_per_table_ +
-                              static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
+                              static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) +
+                              static_cast<std::size_t>(ix)];
     return {cell.x * kUnit, cell.y * kUnit};
   }
-  Eigen::Vector2d Nearest(LineClass c, const Eigen::Vector2d& p_F) const { return Nearest(c, p_F.x(), p_F.y()); }
+  Eigen::Vector2d Nearest(LineClass c, const Eigen::Vector2d& p_F) const {
+    return Nearest(c, p_F.x(), p_F.y());
+  }
 
   /// Nearest for four points at once (single precision, [m], F): the model
   /// point of class `table(i)` (0, 1, 2: LineClass's values) nearest to
@@ -95,26 +100,34 @@ class LineModel {
     // floor), then the cell's index, in floats (exact: fewer than 2^24 cells).
 #if defined(__SSE2__)
     const __m128 inv = _mm_set1_ps(inv_cellf_), zero = _mm_setzero_ps();
-    const __m128 fx = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(x_F.data()), _mm_set1_ps(x0f_)), inv), zero),
-                                 _mm_set1_ps(max_ixf_));
-    const __m128 fy = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(y_F.data()), _mm_set1_ps(y0f_)), inv), zero),
-                                 _mm_set1_ps(max_iyf_));
-    const __m128 ix = _mm_cvtepi32_ps(_mm_cvttps_epi32(fx)), iy = _mm_cvtepi32_ps(_mm_cvttps_epi32(fy));
-    const __m128 cell = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(table.data()), _mm_set1_ps(cells_per_tablef_)),
-                                   _mm_add_ps(_mm_mul_ps(iy, _mm_set1_ps(nxf_)), ix));
+    const __m128 fx = _mm_min_ps(
+        _mm_max_ps(_mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(x_F.data()), _mm_set1_ps(x0f_)), inv), zero),
+        _mm_set1_ps(max_ixf_));
+    const __m128 fy = _mm_min_ps(
+        _mm_max_ps(_mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(y_F.data()), _mm_set1_ps(y0f_)), inv), zero),
+        _mm_set1_ps(max_iyf_));
+    const __m128 ix = _mm_cvtepi32_ps(_mm_cvttps_epi32(fx)),
+                 iy = _mm_cvtepi32_ps(_mm_cvttps_epi32(fy));
+    const __m128 cell =
+        _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(table.data()), _mm_set1_ps(cells_per_tablef_)),
+                   _mm_add_ps(_mm_mul_ps(iy, _mm_set1_ps(nxf_)), ix));
     alignas(16) std::int32_t index[4];
     _mm_store_si128(reinterpret_cast<__m128i*>(index), _mm_cvttps_epi32(cell));
     // One 32-bit read per point (x in the low half, y in the high), then both
     // halves sign-extended and scaled four at a time.
     std::int32_t word[4];
-    for (int i = 0; i < 4; ++i) std::memcpy(&word[i], &cells_[static_cast<std::size_t>(index[i])], sizeof(Cell));
+    for (int i = 0; i < 4; ++i)
+      std::memcpy(&word[i], &cells_[static_cast<std::size_t>(index[i])], sizeof(Cell));
     const __m128i w = _mm_set_epi32(word[3], word[2], word[1], word[0]);
     const __m128 unit = _mm_set1_ps(static_cast<float>(kUnit));
-    _mm_storeu_ps(nearest_x_F->data(), _mm_mul_ps(_mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(w, 16), 16)), unit));
+    _mm_storeu_ps(nearest_x_F->data(),
+                  _mm_mul_ps(_mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(w, 16), 16)), unit));
     _mm_storeu_ps(nearest_y_F->data(), _mm_mul_ps(_mm_cvtepi32_ps(_mm_srai_epi32(w, 16)), unit));
 #else
-    const Eigen::Array4f ix = ((x_F - x0f_) * inv_cellf_).max(0.0f).min(max_ixf_).cast<int>().cast<float>();
-    const Eigen::Array4f iy = ((y_F - y0f_) * inv_cellf_).max(0.0f).min(max_iyf_).cast<int>().cast<float>();
+    const Eigen::Array4f ix =
+        ((x_F - x0f_) * inv_cellf_).max(0.0f).min(max_ixf_).cast<int>().cast<float>();
+    const Eigen::Array4f iy =
+        ((y_F - y0f_) * inv_cellf_).max(0.0f).min(max_iyf_).cast<int>().cast<float>();
     const Eigen::Array4i index = (table * cells_per_tablef_ + iy * nxf_ + ix).cast<int>();
     for (int i = 0; i < 4; ++i) {
       const Cell& cell = cells_[static_cast<std::size_t>(index(i))];
@@ -128,8 +141,12 @@ class LineModel {
   /// `c` (brute force: used to build the tables, and by tests).
   Eigen::Vector2d NearestExact(LineClass c, const Eigen::Vector2d& p_F) const;
 
-  std::span<const Segment> segments(LineClass c) const { return tables_[static_cast<std::size_t>(c)].segments; }
-  std::span<const Circle> circles(LineClass c) const { return tables_[static_cast<std::size_t>(c)].circles; }
+  std::span<const Segment> segments(LineClass c) const {
+    return tables_[static_cast<std::size_t>(c)].segments;
+  }
+  std::span<const Circle> circles(LineClass c) const {
+    return tables_[static_cast<std::size_t>(c)].circles;
+  }
   double cell_size() const { return cell_; }
   int cells_x() const { return nx_; }
   int cells_y() const { return ny_; }
@@ -154,7 +171,8 @@ class LineModel {
   std::array<Table, kLineClasses> tables_;
   std::size_t cells_per_table_ = 0;
   // The grid in single precision, for Nearest4.
-  float x0f_ = 0, y0f_ = 0, inv_cellf_ = 0, max_ixf_ = 0, max_iyf_ = 0, nxf_ = 0, cells_per_tablef_ = 0;
+  float x0f_ = 0, y0f_ = 0, inv_cellf_ = 0, max_ixf_ = 0, max_iyf_ = 0, nxf_ = 0,
+        cells_per_tablef_ = 0;
   std::vector<Cell> cells_;  // the three tables one after the other, rows of +x, from the origin
 };
 

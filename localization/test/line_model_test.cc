@@ -20,7 +20,8 @@ using testing::Camera;
 using testing::Field2005;
 using testing::SeeLines;
 
-constexpr LineClass kClasses[] = {LineClass::kField, LineClass::kYellowGoal, LineClass::kSkyblueGoal};
+constexpr LineClass kClasses[] = {LineClass::kField, LineClass::kYellowGoal,
+                                  LineClass::kSkyblueGoal};
 
 TEST(LineModelTest, CoversTheCarpetInTwoCentimetreCellsWithFourBytesEach) {
   const LineModel model(Field2005());
@@ -48,21 +49,25 @@ TEST(LineModelTest, AgreesWithABruteForceSearchWithinHalfACellDiagonal) {
       worst_on_line = std::max(worst_on_line, (model.NearestExact(c, lut) - lut).norm());
       // ... the nearest to a point within half a cell diagonal of q (its cell's centre) ...
       const Eigen::Vector2d o = model.origin_F();
-      const Eigen::Vector2d centre(o.x() + (std::floor((q.x() - o.x()) / model.cell_size()) + 0.5) * model.cell_size(),
-                                   o.y() + (std::floor((q.y() - o.y()) / model.cell_size()) + 0.5) * model.cell_size());
+      const Eigen::Vector2d centre(
+          o.x() + (std::floor((q.x() - o.x()) / model.cell_size()) + 0.5) * model.cell_size(),
+          o.y() + (std::floor((q.y() - o.y()) / model.cell_size()) + 0.5) * model.cell_size());
       ASSERT_LE((centre - q).norm(), half_diagonal + 1e-12);
-      worst_cell = std::max(worst_cell, (centre - lut).norm() - (centre - model.NearestExact(c, centre)).norm());
+      worst_cell = std::max(
+          worst_cell, (centre - lut).norm() - (centre - model.NearestExact(c, centre)).norm());
       // ... so its distance from q is the brute force's within the cell's reach.
       const double error = (q - lut).norm() - (q - exact).norm();
       worst_distance_error = std::max(worst_distance_error, error);
       if (error <= half_diagonal) ++within_half_diagonal;
     }
-    std::printf("class %d: LUT point off the lines by at most %.2f mm; off the cell centre's nearest by %.2f mm; "
-                "distance error at most %.2f mm, within half a cell diagonal (%.1f mm) for %d of %d\n",
-                static_cast<int>(c), 1e3 * worst_on_line, 1e3 * worst_cell, 1e3 * worst_distance_error,
-                1e3 * half_diagonal, within_half_diagonal, kPoints);
-    EXPECT_LT(worst_on_line, 0.001);            // int16 storage in 0.5 mm units
-    EXPECT_LT(worst_cell, 0.001);               // exact at the cell's centre
+    std::printf(
+        "class %d: LUT point off the lines by at most %.2f mm; off the cell centre's nearest by "
+        "%.2f mm; "
+        "distance error at most %.2f mm, within half a cell diagonal (%.1f mm) for %d of %d\n",
+        static_cast<int>(c), 1e3 * worst_on_line, 1e3 * worst_cell, 1e3 * worst_distance_error,
+        1e3 * half_diagonal, within_half_diagonal, kPoints);
+    EXPECT_LT(worst_on_line, 0.001);                             // int16 storage in 0.5 mm units
+    EXPECT_LT(worst_cell, 0.001);                                // exact at the cell's centre
     EXPECT_LE(worst_distance_error, 2 * half_diagonal + 0.001);  // |q - centre| twice, at most
     EXPECT_GE(within_half_diagonal, kPoints * 995 / 1000);
   }
@@ -79,7 +84,8 @@ TEST(LineModelTest, QueriesOffTheCarpetClampToItsBorder) {
 
 TEST(LineModelTest, GoalModelsAreTheFeetOfEachGoalsWallsAndMirrorEachOther) {
   const LineModel model(Field2005());
-  // Inside the sky-blue goal's mouth, the nearest foot is the back wall's (x = 3.0) or a side wall's.
+  // Inside the sky-blue goal's mouth, the nearest foot is the back wall's (x = 3.0) or a side
+  // wall's.
   const Eigen::Vector2d back = model.NearestExact(LineClass::kSkyblueGoal, {2.95, 0.0});
   EXPECT_NEAR(back.x(), 3.0, 1e-9);
   EXPECT_NEAR(back.y(), 0.0, 1e-9);
@@ -103,9 +109,9 @@ TEST(LineSimilarityTest, ASyntheticFrameIsMostSimilarAtTheTruePose) {
   MonteCarloLocalizer mcl(params, &rng, &model);
   const Camera camera;  // 0.25 m above the ground, 6 cm ahead of R's origin
   const Pose2 truths[] = {{-1.2, 0.5, 0.4}, {0.5, -0.3, 2.2}, {1.8, 0.6, -0.2}, {-0.4, 0.0, 0.0}};
-  const Pose2 perturbations[] = {{0.1, 0, 0},   {-0.1, 0, 0},  {0, 0.1, 0},    {0, -0.1, 0},
-                                 {0, 0, 0.1},   {0, 0, -0.1},  {0.05, 0.05, 0.05}, {-0.05, 0.05, -0.05},
-                                 {0.3, -0.2, 0}, {0, 0, 0.3}};
+  const Pose2 perturbations[] = {
+      {0.1, 0, 0},  {-0.1, 0, 0},       {0, 0.1, 0},          {0, -0.1, 0},   {0, 0, 0.1},
+      {0, 0, -0.1}, {0.05, 0.05, 0.05}, {-0.05, 0.05, -0.05}, {0.3, -0.2, 0}, {0, 0, 0.3}};
   for (const Pose2& truth : truths) {
     const std::vector<LineObservation> seen = SeeLines(model, truth, camera, 20);
     ASSERT_GE(seen.size(), 5u) << "no lines in view";
@@ -120,10 +126,11 @@ TEST(LineSimilarityTest, ASyntheticFrameIsMostSimilarAtTheTruePose) {
       const Pose2 pose{truth.x + d.x, truth.y + d.y, truth.theta + d.theta};
       const MonteCarloLocalizer::LineSimilarity q = mcl.LineSimilarities(pose);
       best_other = std::max(best_other, q.field * q.goal);
-      EXPECT_LT(q.field * q.goal, q_truth) << "perturbed by " << d.x << ", " << d.y << ", " << d.theta;
+      EXPECT_LT(q.field * q.goal, q_truth)
+          << "perturbed by " << d.x << ", " << d.y << ", " << d.theta;
     }
-    std::printf("truth (%.1f, %.1f, %.1f): %zu points, q at the truth %.4f, best perturbed %.4f\n", truth.x, truth.y,
-                truth.theta, seen.size(), q_truth, best_other);
+    std::printf("truth (%.1f, %.1f, %.1f): %zu points, q at the truth %.4f, best perturbed %.4f\n",
+                truth.x, truth.y, truth.theta, seen.size(), q_truth, best_other);
   }
 }
 
@@ -134,7 +141,8 @@ TEST(LineSimilarityTest, GoalLinePointsFavourTheTruePoseAndNotTheMirroredOne) {
   MonteCarloLocalizer mcl(params, &rng, &model);
   const Camera camera;
   const Pose2 truth{2.0, 0.1, 0.0};  // facing the sky-blue goal from 1 m
-  const std::vector<LineObservation> seen = SeeLines(model, truth, camera, 20, nullptr, {LineClass::kSkyblueGoal});
+  const std::vector<LineObservation> seen =
+      SeeLines(model, truth, camera, 20, nullptr, {LineClass::kSkyblueGoal});
   ASSERT_GE(seen.size(), 5u);
   mcl.SetLines(seen, camera.p_RC);
   const MonteCarloLocalizer::LineSimilarity q = mcl.LineSimilarities(truth);

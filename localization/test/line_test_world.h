@@ -40,12 +40,14 @@ inline FieldSpec Field2005() {
 }
 
 /// Points every `spacing` [m] along every line of class `c`, in F.
-inline std::vector<Eigen::Vector2d> SampleLines(const LineModel& model, LineClass c, double spacing) {
+inline std::vector<Eigen::Vector2d> SampleLines(const LineModel& model, LineClass c,
+                                                double spacing) {
   std::vector<Eigen::Vector2d> points;
   for (const LineModel::Segment& s : model.segments(c)) {
     const double length = (s.b_F - s.a_F).norm();
     const int n = std::max(1, static_cast<int>(length / spacing));
-    for (int i = 0; i <= n; ++i) points.push_back(s.a_F + (s.b_F - s.a_F) * (static_cast<double>(i) / n));
+    for (int i = 0; i <= n; ++i)
+      points.push_back(s.a_F + (s.b_F - s.a_F) * (static_cast<double>(i) / n));
   }
   for (const LineModel::Circle& circle : model.circles(c)) {
     const int n = std::max(8, static_cast<int>(2 * 3.14159265358979 * circle.radius / spacing));
@@ -68,11 +70,12 @@ struct Camera {
   double noise = 0;
 };
 
-inline std::vector<LineObservation> SeeLines(const LineModel& model, const Pose2& truth, const Camera& camera,
-                                             int max_points, std::mt19937_64* rng = nullptr,
-                                             std::vector<LineClass> classes = {LineClass::kField,
-                                                                               LineClass::kYellowGoal,
-                                                                               LineClass::kSkyblueGoal}) {
+inline std::vector<LineObservation> SeeLines(const LineModel& model, const Pose2& truth,
+                                             const Camera& camera, int max_points,
+                                             std::mt19937_64* rng = nullptr,
+                                             std::vector<LineClass> classes = {
+                                                 LineClass::kField, LineClass::kYellowGoal,
+                                                 LineClass::kSkyblueGoal}) {
   std::vector<LineObservation> visible;
   const double c = std::cos(truth.theta), s = std::sin(truth.theta);
   for (const LineClass k : classes) {
@@ -82,7 +85,8 @@ inline std::vector<LineObservation> SeeLines(const LineModel& model, const Pose2
       const double vx = x_R - camera.p_RC.x(), vy = y_R - camera.p_RC.y();
       const double range = std::hypot(vx, vy);
       const double alpha = std::atan2(vy, vx);
-      if (range < camera.min_range || range > camera.max_range || std::abs(alpha) > camera.half_fov) continue;
+      if (range < camera.min_range || range > camera.max_range || std::abs(alpha) > camera.half_fov)
+        continue;
       visible.push_back({k, alpha, std::atan2(camera.p_RC.z(), range)});
     }
   }

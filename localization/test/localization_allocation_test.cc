@@ -19,9 +19,11 @@ TEST(LocalizationAllocation, UpdatesWithLandmarksAndLinesAllocateNothing) {
   const Pose2 truth{0.0, -1.0, 0.2};
   testing::Camera camera;
   camera.half_fov = 1.0;
-  std::vector<LineObservation> lines = testing::SeeLines(model, truth, camera, 80);  // more than kMaxLinePoints
+  std::vector<LineObservation> lines =
+      testing::SeeLines(model, truth, camera, 80);  // more than kMaxLinePoints
   lines.push_back({LineClass::kSkyblueGoal, 0.1, 0.2});
-  const Eigen::Vector2d beacon = LandmarkPosition(testing::Field2005(), Landmark::kBeaconSkyblueOverPink);
+  const Eigen::Vector2d beacon =
+      LandmarkPosition(testing::Field2005(), Landmark::kBeaconSkyblueOverPink);
   LandmarkObservation landmark;
   landmark.p_W = beacon;
   const Eigen::Vector2d z = PoseEkf::Measure(truth, beacon);

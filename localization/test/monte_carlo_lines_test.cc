@@ -22,7 +22,7 @@ using testing::Camera;
 using testing::Field2005;
 using testing::SeeLines;
 
-constexpr int kFrames = 600;  // 20 s at 30 Hz
+constexpr int kFrames = 600;         // 20 s at 30 Hz
 const Pose2 kStep{0.01, 0.0, 0.01};  // per frame, true
 
 const std::array<Eigen::Vector2d, 6> kLandmarks = {
@@ -73,10 +73,11 @@ Errors LinesOnly(uint64_t seed, bool use_lines, const Pose2& offset = {}) {
 TEST(MonteCarloLinesTest, LinePointsAloneKeepAnEstimateStartedAroundTheTruth) {
   for (const uint64_t seed : {1, 2, 3, 4, 5}) {
     const Errors lines = LinesOnly(seed, true), blind = LinesOnly(seed, false);
-    std::printf("seed %d: start %.3f m; lines: mean (second half) %.3f m, final %.3f m; "
-                "odometry only: mean %.3f m, final %.3f m\n",
-                static_cast<int>(seed), lines.initial, lines.mean_second_half, lines.final, blind.mean_second_half,
-                blind.final);
+    std::printf(
+        "seed %d: start %.3f m; lines: mean (second half) %.3f m, final %.3f m; "
+        "odometry only: mean %.3f m, final %.3f m\n",
+        static_cast<int>(seed), lines.initial, lines.mean_second_half, lines.final,
+        blind.mean_second_half, blind.final);
     EXPECT_LT(lines.mean_second_half, 0.15) << "seed " << seed;
     EXPECT_LT(lines.final, 0.2) << "seed " << seed;
     EXPECT_LT(lines.mean_second_half, 0.5 * blind.mean_second_half) << "seed " << seed;
@@ -86,8 +87,8 @@ TEST(MonteCarloLinesTest, LinePointsAloneKeepAnEstimateStartedAroundTheTruth) {
 TEST(MonteCarloLinesTest, LinePointsAlonePullAnOffsetStartTowardTheTruth) {
   for (const uint64_t seed : {1, 2, 3, 4, 5}) {
     const Errors lines = LinesOnly(seed, true, {0.25, -0.2, 0.15});
-    std::printf("seed %d: start %.3f m off; lines: mean (second half) %.3f m, final %.3f m\n", static_cast<int>(seed),
-                lines.initial, lines.mean_second_half, lines.final);
+    std::printf("seed %d: start %.3f m off; lines: mean (second half) %.3f m, final %.3f m\n",
+                static_cast<int>(seed), lines.initial, lines.mean_second_half, lines.final);
     EXPECT_LT(lines.mean_second_half, 0.6 * lines.initial) << "seed " << seed;
     EXPECT_LT(lines.final, 0.6 * lines.initial) << "seed " << seed;
   }
@@ -116,18 +117,22 @@ double SelfLocalize(uint64_t seed, bool use_lines) {
         landmark[0].p_W = l;
         landmark[0].is_goal = std::abs(l.y()) < 1;
         landmark[0].distance =
-            z.x() + (landmark[0].is_goal ? GoalDispersion() : LandmarkDispersion()).At(z.x()) * unit(world);
+            z.x() +
+            (landmark[0].is_goal ? GoalDispersion() : LandmarkDispersion()).At(z.x()) * unit(world);
         landmark[0].azimuth = z.y() + 0.035 * unit(world);
         count = 1;
       }
     }
     const std::vector<LineObservation> seen = SeeLines(model, truth, camera, 20, &world);
     Observations observations;
-    observations.landmarks = std::span<const LandmarkObservation>(landmark, static_cast<std::size_t>(count));
+    observations.landmarks =
+        std::span<const LandmarkObservation>(landmark, static_cast<std::size_t>(count));
     if (use_lines) observations.lines = seen;
     observations.p_RC = camera.p_RC;
     localizer.Update(Measured(kStep, world), observations);
-    if (frame >= 150) mean += std::hypot(localizer.pose().x - truth.x, localizer.pose().y - truth.y) / (kFrames - 150);
+    if (frame >= 150)
+      mean +=
+          std::hypot(localizer.pose().x - truth.x, localizer.pose().y - truth.y) / (kFrames - 150);
   }
   return mean;
 }
@@ -141,7 +146,8 @@ TEST(MonteCarloLinesTest, LinesAndLandmarksDoAtLeastAsWellAsLandmarksAlone) {
     with_lines += a / 6;
     landmarks_only += b / 6;
   }
-  std::printf("over the seeds: landmarks + lines %.3f m, landmarks only %.3f m\n", with_lines, landmarks_only);
+  std::printf("over the seeds: landmarks + lines %.3f m, landmarks only %.3f m\n", with_lines,
+              landmarks_only);
   EXPECT_LE(with_lines, landmarks_only);
 }
 

@@ -56,11 +56,15 @@ struct Fixture {
 Fixture& World() {
   static Fixture* fixture = [] {
     auto* f = new Fixture;
-    f->field = FieldSpec::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/field/field_2005.yaml");
+    f->field =
+        FieldSpec::Load(std::filesystem::path(UCHILE_SOURCE_ROOT) / "models/field/field_2005.yaml");
     f->model = std::make_unique<LineModel>(f->field);
-    const Landmark kinds[] = {Landmark::kBeaconPinkOverYellow,   Landmark::kBeaconYellowOverPink,
-                              Landmark::kBeaconPinkOverSkyblue,  Landmark::kBeaconSkyblueOverPink,
-                              Landmark::kGoalYellow,             Landmark::kGoalSkyblue};
+    const Landmark kinds[] = {Landmark::kBeaconPinkOverYellow,
+                              Landmark::kBeaconYellowOverPink,
+                              Landmark::kBeaconPinkOverSkyblue,
+                              Landmark::kBeaconSkyblueOverPink,
+                              Landmark::kGoalYellow,
+                              Landmark::kGoalSkyblue};
     std::mt19937_64 rng(17);
     std::normal_distribution<double> unit;
     testing::Camera camera;
@@ -82,7 +86,8 @@ Fixture& World() {
         o.azimuth = z.y() + 0.03 * unit(rng);
         all.push_back({std::abs(z.y()), o});
       }
-      std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      std::sort(all.begin(), all.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
       for (int i = 0; i < 4; ++i) frame.four.push_back(all[static_cast<std::size_t>(i)].second);
       frame.landmarks.assign(frame.four.begin(), frame.four.begin() + 3);
       frame.lines = testing::SeeLines(*f->model, truth, camera, 20, &rng);
@@ -101,7 +106,8 @@ struct FullLocalization {
   std::mt19937_64 rng{5};
   SelfLocalizer self;
   BallEkf ball;
-  explicit FullLocalization(const LineModel* model) : self({}, &rng, {0.0, -1.0, 0.0}, model), ball({}, {0.0, -1.0, 0.0}) {}
+  explicit FullLocalization(const LineModel* model)
+      : self({}, &rng, {0.0, -1.0, 0.0}, model), ball({}, {0.0, -1.0, 0.0}) {}
   void Update(const Frame& frame) {
     Observations observations;
     observations.landmarks = frame.landmarks;
@@ -199,7 +205,8 @@ void BM_LineSimilarity(benchmark::State& state) {
   MonteCarloLocalizer mcl({}, &rng, f.model.get());
   if (state.range(0) == 1) {  // clustered around one pose, as after localization
     std::normal_distribution<double> unit;
-    for (auto& p : mcl.mutable_particles()) p.pose = {0.1 * unit(rng), -1.0 + 0.1 * unit(rng), 0.1 * unit(rng)};
+    for (auto& p : mcl.mutable_particles())
+      p.pose = {0.1 * unit(rng), -1.0 + 0.1 * unit(rng), 0.1 * unit(rng)};
   }
   std::size_t i = 0;
   for (auto _ : state) {
@@ -234,9 +241,10 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   }
   void Summary() const {
     if (!have_) return;
-    std::printf("interleaved frame by frame: full localization update %.1f us median (goal < 25 us), "
-                "bare 50-particle MCL with 4 landmarks %.1f us, median ratio %.2fx\n",
-                full_, bare_, ratio_);
+    std::printf(
+        "interleaved frame by frame: full localization update %.1f us median (goal < 25 us), "
+        "bare 50-particle MCL with 4 landmarks %.1f us, median ratio %.2fx\n",
+        full_, bare_, ratio_);
   }
 
  private:
