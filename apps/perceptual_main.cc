@@ -145,6 +145,17 @@ int LandmarksOf(const perception::ObjectDetector::Output& found,
   return n;
 }
 
+// Up to lines->size() of the frame's line points, evenly spread over them all.
+int LinesOf(const perception::LineDetector::Output& found,
+            std::array<localization::LineObservation, localization::MonteCarloLocalizer::kMaxLinePoints>* lines) {
+  const int n = std::min<int>(found.num_points, static_cast<int>(lines->size()));
+  for (int i = 0; i < n; ++i) {
+    const perception::LinePoint& p = found.points[static_cast<std::size_t>(i * found.num_points / n)];
+    (*lines)[static_cast<std::size_t>(i)] = {static_cast<localization::LineClass>(p.line_class), p.alpha, p.beta};
+  }
+  return n;
+}
+
 // The teammates' ball estimates of an inbox, in F; older than `now` by their age.
 int TeammatesOf(const uchile_msgs::team_inbox_t& inbox, int team, int player, double now, const TeamFrame& frame,
                 std::array<localization::TeammateBall, 3>* teammates) {
@@ -222,6 +233,7 @@ int PerceptualMain(int argc, char** argv) {
   localization::Localization::Output estimate;
   std::array<localization::LandmarkPercept, perception::ObjectDetector::kMaxObjects> landmarks{};
   std::array<localization::TeammateBall, 3> teammates{};
+  std::array<localization::LineObservation, localization::MonteCarloLocalizer::kMaxLinePoints> lines{};
   localization::BallObservation ball{};
   uchile_msgs::vision_percepts_t percepts{};
   percepts.objects.reserve(perception::ObjectDetector::kMaxObjects);
@@ -278,6 +290,9 @@ int PerceptualMain(int argc, char** argv) {
       seen_by_localization.ball = ball_seen ? &ball : nullptr;
       seen_by_localization.ball_velocity_R = seen.ball.tracked ? seen.ball.v_R : Eigen::Vector2d::Zero();
       seen_by_localization.teammates = std::span(teammates.data(), static_cast<std::size_t>(num_teammates));
+      const int num_lines = LinesOf(seen.lines, &lines);
+      seen_by_localization.lines = std::span(lines.data(), static_cast<std::size_t>(num_lines));
+      seen_by_localization.p_RC = vision.camera().X_RC().translation();
       localization.Update(seen_by_localization, &estimate);
       belief.utime = frame_in->utime;
       FillBelief(estimate, frame, &belief);

@@ -1,8 +1,10 @@
-# localization: percepts + odometry -> robot pose and ball. So far dead reckoning,
-# the pose EKF, single-landmark localization, MCL with sensor resetting (the
-# self-localizer), the ball EKF, and Localization, the perceptual process's second half.
+# localization: percepts + odometry -> robot pose and ball (report §3): dead
+# reckoning, the pose EKF, single-landmark localization, MCL with sensor
+# resetting and the line models (the self-localizer), the ball EKF, and
+# Localization, the perceptual process's second half.
 add_library(uchile_localization
   ball_ekf.cc
+  line_model.cc
   localization.cc
   monte_carlo.cc
   odometry_localizer.cc

@@ -16,7 +16,7 @@ Pose2 Between(const Pose2& from, const Pose2& to) {
 }  // namespace
 
 Localization::Localization(const Params& params, const FieldSpec& field, std::mt19937_64* rng)
-    : params_(params), field_(field), self_(params.self, rng), ball_(params.ball) {}
+    : params_(params), field_(field), line_model_(field), self_(params.self, rng, {}, &line_model_), ball_(params.ball) {}
 
 void Localization::Update(const Inputs& in, Output* out) {
   const Pose2 u = started_ ? Between(last_odometry_, in.odometry) : Pose2{};
@@ -38,7 +38,7 @@ void Localization::Update(const Inputs& in, Output* out) {
     o.is_goal = p.landmark == Landmark::kGoalYellow || p.landmark == Landmark::kGoalSkyblue;
   }
   const std::span<const LandmarkObservation> seen(observations_.data(), static_cast<std::size_t>(n));
-  self_.Update(u, seen);
+  self_.Update(u, {seen, in.lines, in.p_RC});
 
   // The ball filter rides on the self-localizer's pose: predicted with the same
   // odometry, then put where the self-localizer says before its correction.

@@ -1,8 +1,8 @@
 #pragma once
 // Localization: the second half of the perceptual process (report §3), one
 // update per camera frame: the robot's pose by the self-localizer (EKF, single
-// landmark and MCL with sensor resetting, §3.1) and the ball by the 5-state
-// ball EKF with the teammates' estimates (§3.2).
+// landmark and MCL with sensor resetting and line points, §3.1) and the ball by
+// the 5-state ball EKF with the teammates' estimates (§3.2).
 //
 // Frame: everything here is in F, the field's own frame (common/field.h),
 // where the landmarks stand still whichever goal the team defends; the
@@ -22,6 +22,7 @@
 #include "common/config.h"
 #include "common/field.h"
 #include "localization/ball_ekf.h"
+#include "localization/line_model.h"
 #include "localization/self_localizer.h"
 
 namespace uchile::localization {
@@ -47,6 +48,10 @@ class Localization {
     double time = 0;  ///< [s] the frame's exposure
     Pose2 odometry;   ///< R in O, cumulative
     std::span<const LandmarkPercept> landmarks;
+    /// Line points (at most MonteCarloLocalizer::kMaxLinePoints are used) and
+    /// the camera centre in R they are seen from [m].
+    std::span<const LineObservation> lines;
+    Eigen::Vector3d p_RC = Eigen::Vector3d::Zero();
     const BallObservation* ball = nullptr;  ///< nullptr when vision saw no ball
     /// [m/s] in R: the ball's velocity from vision's tracker (zero when untracked).
     Eigen::Vector2d ball_velocity_R = Eigen::Vector2d::Zero();
@@ -71,6 +76,7 @@ class Localization {
  private:
   Params params_;
   FieldSpec field_;
+  LineModel line_model_;  // before self_, which points at it
   SelfLocalizer self_;
   BallEkf ball_;
   std::array<LandmarkObservation, PoseEkf::kMaxObservations> observations_{};
