@@ -95,6 +95,10 @@ void BallEkf::Correct(std::span<const LandmarkObservation> landmarks, const Ball
     const double sigma_a = o.wholly_in_image ? params_.pose.angle_sigma_whole : params_.pose.angle_sigma_cut;
     r(row) = sigma_d * sigma_d;
     r(row + 1) = sigma_a * sigma_a;
+    if (!o.has_distance) {  // the row says nothing
+      innovation(row) = 0;
+      H.row(row).setZero();
+    }
   }
   // The ball: the ball columns only, the robot's entries zeroed (§3.2).
   if (ball) {

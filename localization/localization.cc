@@ -35,7 +35,8 @@ void Localization::Update(const Inputs& in, Output* out) {
     o.distance = p.distance;
     o.azimuth = p.azimuth;
     o.wholly_in_image = p.wholly_in_image;
-    o.is_goal = p.landmark == Landmark::kGoalYellow || p.landmark == Landmark::kGoalSkyblue;
+    o.is_goal = goal;
+    o.has_distance = !goal || params_.goal_distances;
   }
   const std::span<const LandmarkObservation> seen(observations_.data(), static_cast<std::size_t>(n));
   self_.Update(u, {seen, in.lines, in.p_RC});
@@ -63,6 +64,7 @@ void ReadParams(ParamReader& reader, Localization::Params* params) {
   if (reader.Has("self_localizer")) ReadParams(reader.Child("self_localizer"), &params->self);
   if (reader.Has("ball_ekf")) ReadParams(reader.Child("ball_ekf"), &params->ball);
   reader.Read("min_goal_distance", &params->min_goal_distance);
+  reader.Read("goal_distances", &params->goal_distances);
   if (!(params->min_goal_distance >= 0)) throw ConfigError(reader.Where("min_goal_distance") + ": must not be negative [m]");
 }
 

@@ -43,6 +43,10 @@ class Localization {
     /// [m] goals seen nearer, or cut by the image border, are not used: the
     /// bottom centre of such a goal's region is not its mouth's centre.
     double min_goal_distance = 1.5;
+    /// Whether a goal's distance is a measurement; false: its azimuth only
+    /// (a goalie in front of the goal hides its foot, and vision measures the
+    /// distance from there: docs/decisions/0007).
+    bool goal_distances = false;
   };
   struct Inputs {
     double time = 0;  ///< [s] the frame's exposure

@@ -74,7 +74,8 @@ int MonteCarloLocalizer::SetLandmarks(std::span<const LandmarkObservation> landm
     l.x_W[i] = o.p_W.x();
     l.y_W[i] = o.p_W.y();
     l.distance[i] = o.distance;
-    l.inv_sigma_d[i] = 1 / (o.is_goal ? goal_table_ : landmark_table_).At(o.distance);  // at the measured distance
+    // Table 1 at the measured distance; an azimuth-only observation weighs no distance.
+    l.inv_sigma_d[i] = o.has_distance ? 1 / (o.is_goal ? goal_table_ : landmark_table_).At(o.distance) : 0;
     l.cos_o[i] = std::cos(o.azimuth);
     l.sin_o[i] = std::sin(o.azimuth);
   }

@@ -97,6 +97,10 @@ void PoseEkf::Correct(std::span<const LandmarkObservation> observations) {
     const double sigma_a = o.wholly_in_image ? params_.angle_sigma_whole : params_.angle_sigma_cut;
     r(2 * i) = sigma_d * sigma_d;
     r(2 * i + 1) = sigma_a * sigma_a;
+    if (!o.has_distance) {  // the row says nothing
+      innovation(2 * i) = 0;
+      H.row(2 * i).setZero();
+    }
   }
   Square S = H * P_ * H.transpose();  // eq. (10), V = identity
   S.diagonal() += r;

@@ -44,6 +44,9 @@ struct LandmarkObservation {
   double azimuth = 0;                             ///< [rad] measured, in R (left positive)
   bool wholly_in_image = true;
   bool is_goal = false;  ///< a goal (Table 1's goal row), else a beacon
+  /// false: only the azimuth is a measurement (its distance row carries no
+  /// information: a goal whose foot a robot may hide, docs/decisions/0007).
+  bool has_distance = true;
 };
 
 class PoseEkf {

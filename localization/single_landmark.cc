@@ -5,6 +5,7 @@
 namespace uchile::localization {
 
 Pose2 SingleLandmarkUpdate(const Pose2& estimate, const LandmarkObservation& o, const SingleLandmarkParams& params) {
+  if (!o.has_distance) return estimate;  // the circle needs its radius
   const double c = params.distance_correction_factor;
   const Eigen::Vector2d p_e(estimate.x, estimate.y);
   Eigen::Vector2d away = p_e - o.p_W;

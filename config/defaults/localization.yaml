@@ -10,3 +10,4 @@ ball_ekf:
   teammate_max_age: 2.0       # s, older teammate estimates are ignored
   max_teammates: 3
 min_goal_distance: 1.5        # m: a goal seen nearer, or cut by the image border, is not used
+goal_distances: false         # false: a goal gives its azimuth only (a robot in front hides its foot)

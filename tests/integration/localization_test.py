@@ -7,7 +7,8 @@ ground truth, compared here.
   its head scanning. blue1's position error: median <= 10 cm, 95th percentile <= 25 cm,
   heading median <= 5 deg. red1 is kidnapped at 60 s (config/scenarios/localization_walk/
   simulator.yaml): back within 30 cm within 10 s.
-- team_ball (2 v 2): blue1 stands with its head turned away from the ball; blue2 sees it.
+- team_ball (2 v 2, config/scenes/team_ball.yaml): blue1 stands facing away from the ball,
+  its head turned aside; blue2 sees the ball.
   blue1's ball estimate, from its teammate's messages: median error <= 30 cm.
 - the same seed gives the same estimates, byte for byte.
 
@@ -23,7 +24,7 @@ import tempfile
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vision"))
 
 import lcm_log  # noqa: E402
-from harness import binary, check, lcm_url, main, run  # noqa: E402
+from harness import ROOT, binary, check, lcm_url, main, run  # noqa: E402
 
 VERBOSE = os.environ.get("UCHILE_LOCALIZATION_VERBOSE") == "1"
 
@@ -65,10 +66,10 @@ def _wrap(a):
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def _match(out, scenario, robots):
+def _match(out, scenario, robots, *extra):
     proc = run([binary("uchile-match"), "--robots", str(robots), "--scenario", scenario, "--halves", "1",
                 "--half-length", "0.1", "--output", out, "--lcm-url", lcm_url("localization_" + scenario),
-                "--quiet"], timeout=900)
+                "--quiet", *extra], timeout=900)
     check(proc.returncode == 0, f"{scenario}: exit {proc.returncode}: {proc.stderr[-2000:]}")
     return os.path.join(out, "match.lcm")
 
@@ -155,8 +156,11 @@ def a_kidnapped_robot_finds_itself_again():
 
 
 def a_teammate_tells_where_the_ball_is():
-    log = _match(os.path.join(TMP, "team"), "team_ball", 2)
-    blind, sighted = _series(log, "blue1"), _series(log, "blue2")
+    log = _match(os.path.join(TMP, "team"), "team_ball", 2, "--scene",
+                 os.path.join(ROOT, "config", "scenes", "team_ball.yaml"))
+    # The initial phase, 40 s (config/scenarios/team_ball/game_controller.yaml); the game moves them after.
+    blind = [s for s in _series(log, "blue1") if s[0] < 40]
+    sighted = [s for s in _series(log, "blue2") if s[0] < 40]
     check(blind and sighted, "no estimates of blue1 or blue2")
     check(all(e["ball_last_seen"] == 0 for _, e, _, _ in blind), "the premise: blue1's vision never saw the ball")
     check(any(e["ball_last_seen"] > 0 for _, e, _, _ in sighted), "blue2 saw the ball")
