@@ -11,10 +11,10 @@ uchile_add_benchmark(vision_benchmark
   LIBS uchile_vision_frames
   SMOKE_ARGS --benchmark_min_time=0.05)
 
-# Percepts of a recorded log replayed through the perceptual process, against the
+# Percepts and localization estimates of a recorded log replayed through the perceptual process, against the
 # stored expectation (regenerate: see the script's docstring).
 uchile_add_process_test(regression.vision_replay replay_regression_test.py
-  LABELS vision regression TIMEOUT 120)
+  LABELS vision localization regression TIMEOUT 120)
 
 # Motion segmentation on a stabilised background (report §2.5.3) on rendered frames.
 uchile_add_test(motion_detector_test

@@ -1,7 +1,8 @@
-"""Vision regression on a recorded log: tests/data/vision_replay_input.lcm holds the
-first six camera frames of blue1 in a 1 v 1 match (uchile-match --robots 1 --scenario
-quick --seed 5 --log-camera; channels blue1/tick, blue1/camera, blue1/odometry and
-clock only). Replayed through the perceptual process (--replay), its percepts must
+"""Vision and localization regression on a recorded log: tests/data/vision_replay_input.lcm
+holds the first six camera frames of blue1 in a 1 v 1 match (uchile-match --robots 1
+--scenario quick --seed 5 --log-camera; channels blue1/tick, blue1/camera, blue1/odometry
+and clock only). Replayed through the perceptual process (--replay), its percepts and its
+localization estimates (vision's objects, lines and odometry through localization/) must
 equal tests/data/vision_replay_expected.lcm message for message.
 
 When a change to vision is meant to change the percepts, regenerate the expectation
@@ -31,8 +32,12 @@ def _replay(out):
     check(proc.returncode == 0, f"replay: exit {proc.returncode}: {proc.stderr[-1000:]}")
 
 
-def _percepts(path):
-    return [(t, d) for _, t, ch, d in lcm_log.read_events(path) if ch == "blue1/percepts"]
+OUTPUTS = ("blue1/percepts", "blue1/localization")
+
+
+def _outputs(path, channel):
+    return [(t, d) for _, t, ch, d in lcm_log.read_events(path) if ch == channel]
+
 
 
 def record(match_log):
@@ -53,21 +58,38 @@ def regenerate():
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out.lcm")
         _replay(out)
-        lcm_log.write_events(EXPECTED, [(t, "blue1/percepts", d) for t, d in _percepts(out)])
+        lcm_log.write_events(EXPECTED, [(t, ch, d) for _, t, ch, d in lcm_log.read_events(out) if ch in OUTPUTS])
     print(f"wrote {EXPECTED}")
 
 
+TMP = tempfile.gettempdir()  # the run's own folder in __main__
+_replayed = {}
+
+
+def _replayed_once():
+    if "out" not in _replayed:
+        _replayed["out"] = os.path.join(TMP, "out.lcm")
+        _replay(_replayed["out"])
+    return _replayed["out"]
+
+
+def _expect_equal(channel, what):
+    got, expected = _outputs(_replayed_once(), channel), _outputs(EXPECTED, channel)
+    check(len(expected) == FRAMES, f"{EXPECTED}: {len(expected)} {what} for {FRAMES} frames")
+    check(len(got) == FRAMES, f"{len(got)} {what} for {FRAMES} frames")
+    for i, ((_, a), (_, b)) in enumerate(zip(got, expected)):
+        check(a == b, f"{what} of frame {i} differ from {EXPECTED} (regenerate if meant: see the docstring)")
+    return expected
+
+
 def replayed_percepts_equal_the_stored_expectation():
-    with tempfile.TemporaryDirectory() as tmp:
-        out = os.path.join(tmp, "out.lcm")
-        _replay(out)
-        got, expected = _percepts(out), _percepts(EXPECTED)
-        check(len(got) == FRAMES, f"{len(got)} percepts for {FRAMES} frames")
-        check(len(expected) == FRAMES, f"{EXPECTED}: {len(expected)} percepts")
-        for i, ((_, a), (_, b)) in enumerate(zip(got, expected)):
-            check(a == b, f"percepts of frame {i} differ from {EXPECTED} (regenerate if meant: see the docstring)")
-        # The expectation is not vacuous: the frames show objects.
-        check(all(lcm_log.percept_object_counts(d) > 0 for _, d in expected), "every frame has objects")
+    expected = _expect_equal("blue1/percepts", "percepts")
+    # The expectation is not vacuous: the frames show objects.
+    check(all(lcm_log.percept_object_counts(d) > 0 for _, d in expected), "every frame has objects")
+
+
+def replayed_localization_equals_the_stored_expectation():
+    _expect_equal("blue1/localization", "localization estimates")
 
 
 if __name__ == "__main__":
@@ -76,4 +98,5 @@ if __name__ == "__main__":
     elif "--regenerate" in sys.argv:
         regenerate()
     else:
-        main([replayed_percepts_equal_the_stored_expectation])
+        with tempfile.TemporaryDirectory() as TMP:
+            main([replayed_percepts_equal_the_stored_expectation, replayed_localization_equals_the_stored_expectation])
