@@ -29,4 +29,9 @@ function(uchile_lcm_types target)
   add_dependencies(${target} ${target}_gen)
   target_include_directories(${target} SYSTEM INTERFACE ${out_dir})
   target_link_libraries(${target} INTERFACE PkgConfig::LCM)
+  # lcm_coretypes.h decodes a double by writing it through an int64_t pointer:
+  # under strict aliasing the optimiser may read the double before (a decoded
+  # localization_t came out all zeros at -O2). Every user of the types is built
+  # without that assumption.
+  target_compile_options(${target} INTERFACE -fno-strict-aliasing)
 endfunction()

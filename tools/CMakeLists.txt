@@ -23,3 +23,4 @@ set_tests_properties(mesh_generator.committed_meshes_match_the_generator PROPERT
   LABELS "tools;unit" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 add_subdirectory(walk_tuner)
 add_subdirectory(vision_frames)
+add_subdirectory(localization_picture)

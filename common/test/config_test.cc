@@ -79,12 +79,13 @@ class ConfigFolder : public ::testing::Test {
 
 // ------------------------------------------------------------------ ConfigPath
 
-TEST_F(ConfigFolder, PathSearchesRobotThenScenarioThenDefaults) {
+TEST_F(ConfigFolder, PathSearchesTheScenariosRobotThenRobotThenScenarioThenDefaults) {
   const ConfigPath path = Path();
-  ASSERT_EQ(path.folders().size(), 3u);
-  EXPECT_EQ(path.folders()[0], root_ / "robots" / "blue1");
-  EXPECT_EQ(path.folders()[1], root_ / "scenarios" / "penalty");
-  EXPECT_EQ(path.folders()[2], root_ / "defaults");
+  ASSERT_EQ(path.folders().size(), 4u);
+  EXPECT_EQ(path.folders()[0], root_ / "scenarios" / "penalty" / "robots" / "blue1");
+  EXPECT_EQ(path.folders()[1], root_ / "robots" / "blue1");
+  EXPECT_EQ(path.folders()[2], root_ / "scenarios" / "penalty");
+  EXPECT_EQ(path.folders()[3], root_ / "defaults");
 }
 
 TEST_F(ConfigFolder, PathSkipsEmptyRobotAndScenarioLayers) {

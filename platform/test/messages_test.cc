@@ -28,6 +28,7 @@
 #include "uchile_msgs/team_message_t.hpp"
 #include "uchile_msgs/tick_ack_t.hpp"
 #include "uchile_msgs/tick_t.hpp"
+#include "uchile_msgs/team_inbox_t.hpp"
 #include "uchile_msgs/tracked_ball_t.hpp"
 #include "uchile_msgs/vision_percepts_t.hpp"
 
@@ -323,6 +324,17 @@ tracked_ball_t Sample<tracked_ball_t>() {
 }
 
 template <>
+team_inbox_t Sample<team_inbox_t>() {
+  team_inbox_t m{};
+  m.utime = 1234567890123;
+  m.messages.push_back(Sample<team_message_t>());
+  m.messages.push_back(Sample<team_message_t>());
+  m.messages.back().player = 3;
+  m.num_messages = 2;
+  return m;
+}
+
+template <>
 vision_percepts_t Sample<vision_percepts_t>() {
   vision_percepts_t m{};
   m.utime = 1234567890123;
@@ -363,8 +375,8 @@ std::vector<uint8_t> Encode(const Msg& msg) {
 using WireTypes = ::testing::Types<body_pose_t, camera_frame_t, game_state_t, ground_truth_t,
                                    joint_command_t, joint_state_t, line_point_t, localization_t,
                                    object_percept_t, odometry_t, process_hello_t, sim_clock_t,
-                                   stamped_channel_t, team_message_t, tick_ack_t, tick_t,
-                                   tracked_ball_t, vision_percepts_t>;
+                                   stamped_channel_t, team_inbox_t, team_message_t, tick_ack_t,
+                                   tick_t, tracked_ball_t, vision_percepts_t>;
 
 template <typename... Ts>
 std::set<std::string> TypeNames(::testing::Types<Ts...>) {
@@ -437,7 +449,8 @@ TEST(WireTypes, HashesAreDistinct) {
       line_point_t::getHash(),     localization_t::getHash(),   object_percept_t::getHash(),
       odometry_t::getHash(),       process_hello_t::getHash(),  sim_clock_t::getHash(),
       stamped_channel_t::getHash(), team_message_t::getHash(), tick_ack_t::getHash(),
-      tick_t::getHash(),           tracked_ball_t::getHash(),   vision_percepts_t::getHash()};
+      tick_t::getHash(),           tracked_ball_t::getHash(),   vision_percepts_t::getHash(),
+      team_inbox_t::getHash()};
   EXPECT_EQ(hashes.size(), TypeNames(WireTypes{}).size());
 }
 

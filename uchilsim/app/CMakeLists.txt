@@ -20,3 +20,5 @@ uchile_add_test(camera_pipeline_test
   SOURCES test/camera_pipeline_test.cc ../render/test/lsan_suppressions.cc
   LABELS sim unit
   LIBS uchile_sim_app)
+
+uchile_add_test(team_relay_test SOURCES test/team_relay_test.cc LABELS sim unit LIBS uchile_sim_app)
