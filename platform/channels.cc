@@ -44,7 +44,6 @@ std::string CameraBusUrl(const std::string& base_url, int robot_index) {
   return RobotBusUrl(base_url, 9 + robot_index);
 }
 
-std::string TeamChannel(std::string_view team) { return "team_" + std::string(team); }
 
 std::string CheckRobotName(std::string_view robot) {
   std::string_view team;

@@ -2,7 +2,7 @@
 // Channel names. Robot channels are namespaced "<robot>/<topic>" (robot names
 // like "blue1", "red4") so that many robots can share one LCM bus, or each
 // robot's channels can be routed to a bus of its own (RobotBusUrl); the clock,
-// hellos, game state, team messages and ground truth are global. docs/protocol.md lists every channel with
+// hellos, game state and ground truth are global. docs/protocol.md lists every channel with
 // its direction, rate and type.
 
 #include <string>
@@ -48,8 +48,6 @@ std::string GroundTruthBusUrl(const std::string& base_url);
 /// process reads it: the frames wake neither the engine nor the simulator.
 std::string CameraBusUrl(const std::string& base_url, int robot_index);
 
-/// "team_blue" or "team_red": team messages relayed to a team.
-std::string TeamChannel(std::string_view team);
 
 /// Checks a robot name: "blue" or "red" then a player number 1..4. Returns the
 /// problem, or an empty string when the name is good.

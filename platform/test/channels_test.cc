@@ -22,6 +22,7 @@ TEST(RobotChannels, NamesEveryChannelUnderTheRobot) {
   EXPECT_EQ(channels.percepts, "blue1/percepts");
   EXPECT_EQ(channels.localization, "blue1/localization");
   EXPECT_EQ(channels.team_out, "blue1/team_out");
+  EXPECT_EQ(channels.team_in, "blue1/team_in");
 }
 
 TEST(RobotChannels, DifferentRobotsGetDifferentChannels) {
@@ -57,11 +58,6 @@ TEST(RobotBusUrl, RejectsWhatHasNoPortToDeriveFrom) {
     EXPECT_THROW(RobotBusUrl(url, 0), ConfigError) << url;
   }
   EXPECT_THROW(RobotBusUrl("udpm://239.1.2.3:7667", -1), ConfigError);
-}
-
-TEST(TeamChannel, PrefixesTheTeamName) {
-  EXPECT_EQ(TeamChannel("blue"), "team_blue");
-  EXPECT_EQ(TeamChannel("red"), "team_red");
 }
 
 TEST(CheckRobotName, AcceptsEveryPlayerOfBothTeams) {

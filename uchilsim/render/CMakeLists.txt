@@ -13,8 +13,11 @@ add_library(uchile_sim_render
 target_include_directories(uchile_sim_render PUBLIC ${PROJECT_SOURCE_DIR})
 # The per-sample loops of the camera model and the YUV conversion run on every
 # robot frame (250 per simulated second); -O3 lets GCC vectorise them (-O2 of
-# RelWithDebInfo does not). Debug builds stay unoptimised.
-set_source_files_properties(camera_model.cc yuv.cc PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+# RelWithDebInfo does not). Debug builds stay unoptimised. They decode no LCM
+# message, so they keep strict aliasing (which uchile_msgs turns off for its
+# users: cmake/LcmTypes.cmake); without it GCC does not vectorise them.
+set_source_files_properties(camera_model.cc yuv.cc PROPERTIES COMPILE_OPTIONS
+  "$<$<NOT:$<CONFIG:Debug>>:-O3;-fstrict-aliasing>")
 # OpenCV and the GL headers are not ours to warn about.
 target_include_directories(uchile_sim_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(uchile_sim_render
