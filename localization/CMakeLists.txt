@@ -1,5 +1,5 @@
-# localization: percepts + odometry -> robot pose and ball (report §3): dead
-# reckoning, the pose EKF, single-landmark localization, MCL with sensor
+# localization: percepts + odometry -> robot pose and ball (report §3): planar
+# poses, the pose EKF, single-landmark localization, MCL with sensor
 # resetting and the line models (the self-localizer), the ball EKF, and
 # Localization, the perceptual process's second half.
 add_library(uchile_localization
@@ -7,7 +7,7 @@ add_library(uchile_localization
   line_model.cc
   localization.cc
   monte_carlo.cc
-  odometry_localizer.cc
+  pose2.cc
   pose_ekf.cc
   self_localizer.cc
   single_landmark.cc)

@@ -20,7 +20,7 @@
 #include <span>
 
 #include "common/config.h"
-#include "localization/odometry_localizer.h"
+#include "localization/pose2.h"
 
 namespace uchile::localization {
 

@@ -1,5 +1,5 @@
-# Unit tests of localization/: dead reckoning.
-uchile_add_test(odometry_localizer_test SOURCES odometry_localizer_test.cc LABELS localization unit LIBS uchile_localization)
+# Unit tests of localization/.
+uchile_add_test(pose2_test SOURCES pose2_test.cc LABELS localization unit LIBS uchile_localization)
 
 uchile_add_test(pose_ekf_test SOURCES pose_ekf_test.cc LABELS localization unit LIBS uchile_localization)
 uchile_add_test(single_landmark_test SOURCES single_landmark_test.cc LABELS localization unit LIBS uchile_localization)

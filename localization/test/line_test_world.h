@@ -10,7 +10,7 @@
 
 #include "common/field.h"
 #include "localization/line_model.h"
-#include "localization/odometry_localizer.h"
+#include "localization/pose2.h"
 
 namespace uchile::localization::testing {
 
