@@ -40,21 +40,6 @@ def _localization(data):
             "ball_var": ball_cov[0], "ball_last_seen": last_seen}
 
 
-def _ground_truth(data):
-    """(utime, {body: (x, y, yaw)}) of a ground_truth_t, in F."""
-    utime, count = struct.unpack_from(">qh", data, 8)
-    at, poses = 18, {}
-    for _ in range(count):
-        (name_len,) = struct.unpack_from(">i", data, at)
-        name = data[at + 4:at + 4 + name_len - 1].decode()
-        at += 4 + name_len
-        v = struct.unpack_from(">13d", data, at)
-        at += 13 * 8
-        w, qx, qy, qz = v[3:7]
-        poses[name] = (v[0], v[1], math.atan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz)))
-    return utime, poses
-
-
 def _to_w(robot, pose):
     """F to the robot's team frame W: blue defends the sky-blue goal (+x of F) all game
     here, so its W is F turned by pi; red's W is F."""
@@ -79,7 +64,7 @@ def _series(log, robot):
     truth, series = {}, []
     for _, _, channel, data in lcm_log.read_events(log):
         if channel == "ground_truth":
-            utime, poses = _ground_truth(data)
+            utime, poses = lcm_log.ground_truth(data)
             truth[utime] = poses
         elif channel == robot + "/localization":
             e = _localization(data)

@@ -3,41 +3,26 @@ walk_demo scenario, whose motion script walks each robot forward, sideways
 and turning while the game waits in its initial phase. Each engine process
 drives its robot over LCM in lockstep; the ground truth in the match's LCM
 log shows where they went."""
-import math
 import os
-import struct
+import sys
 import tempfile
 
-from harness import binary, check, lcm_url, main, run
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vision"))
+
+import lcm_log  # noqa: E402
+from harness import binary, check, lcm_url, main, run  # noqa: E402
 
 
 def _ground_truth(log, until_s):
-    """{body: (x, y, yaw)} from the last ground_truth_t at or before `until_s` in an LCM log
-    (the stock log format; ground_truth_t decoded by hand: platform/msgs/ground_truth_t.lcm)."""
+    """{body: (x, y, yaw)} from the last ground_truth_t at or before `until_s` in an LCM log."""
     poses = {}
-    with open(log, "rb") as f:
-        data = f.read()
-    at = 0
-    while at + 28 <= len(data):
-        sync, _, _, channel_len, data_len = struct.unpack_from(">IqqII", data, at)
-        check(sync == 0xEDA1DA01, f"an LCM log event at byte {at}")
-        channel = data[at + 28:at + 28 + channel_len].decode()
-        body = data[at + 28 + channel_len:at + 28 + channel_len + data_len]
-        at += 28 + channel_len + data_len
+    for _, _, channel, data in lcm_log.read_events(log):
         if channel != "ground_truth":
             continue
-        utime, count = struct.unpack_from(">qh", body, 8)  # after the 8-byte fingerprint
+        utime, at_utime = lcm_log.ground_truth(data)
         if utime > until_s * 1e6:
             break
-        off = 18
-        for _ in range(count):
-            (name_len,) = struct.unpack_from(">i", body, off)
-            name = body[off + 4:off + 4 + name_len - 1].decode()
-            off += 4 + name_len
-            values = struct.unpack_from(">13d", body, off)
-            off += 13 * 8
-            w, x, y, z = values[3:7]
-            poses[name] = (values[0], values[1], math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
+        poses.update(at_utime)
     return poses
 
 

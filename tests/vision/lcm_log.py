@@ -1,6 +1,7 @@
 """Reading and writing LCM log files with the standard library only (the event
 format of lcm-logger: sync word 0xEDA1DA01, event number, timestamp [us],
 channel length, data length, channel, data; all big-endian)."""
+import math
 import struct
 
 SYNC = 0xEDA1DA01
@@ -38,3 +39,19 @@ def percept_object_counts(data):
     """num_objects of an encoded vision_percepts_t (after the 8-byte fingerprint:
     utime, frame_index, five floats, then int16 num_objects)."""
     return struct.unpack_from(">h", data, 8 + 8 + 8 + 5 * 4)[0]
+
+
+def ground_truth(data):
+    """(utime, {body: (x, y, yaw)}) of an encoded ground_truth_t (platform/msgs/ground_truth_t.lcm,
+    decoded by hand after the 8-byte fingerprint), in the field frame F."""
+    utime, count = struct.unpack_from(">qh", data, 8)
+    at, poses = 18, {}
+    for _ in range(count):
+        (name_len,) = struct.unpack_from(">i", data, at)
+        name = data[at + 4:at + 4 + name_len - 1].decode()
+        at += 4 + name_len
+        v = struct.unpack_from(">13d", data, at)
+        at += 13 * 8
+        w, qx, qy, qz = v[3:7]
+        poses[name] = (v[0], v[1], math.atan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz)))
+    return utime, poses
