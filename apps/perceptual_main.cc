@@ -45,6 +45,12 @@ static_assert(static_cast<int>(perception::ObjectKind::kBeaconPinkOverYellow) ==
                       static_cast<int>(Landmark::kBeaconPinkOverYellow) &&
                   static_cast<int>(perception::ObjectKind::kGoalSkyblue) == static_cast<int>(Landmark::kGoalSkyblue),
               "perception::ObjectKind's beacons and goals are common/field.h's Landmark");
+static_assert(static_cast<int>(perception::LineClass::kField) == static_cast<int>(localization::LineClass::kField) &&
+                  static_cast<int>(perception::LineClass::kYellowGoal) ==
+                      static_cast<int>(localization::LineClass::kYellowGoal) &&
+                  static_cast<int>(perception::LineClass::kSkyblueGoal) ==
+                      static_cast<int>(localization::LineClass::kSkyblueGoal),
+              "the vision's line classes are localization's");
 
 // The colour table named by vision.yaml: relative to the --config folder, or,
 // when that folder has no such file, to the project's config/ (where the
@@ -156,7 +162,8 @@ int LinesOf(const perception::LineDetector::Output& found,
   return n;
 }
 
-// The teammates' ball estimates of an inbox, in F; older than `now` by their age.
+// The teammates' ball estimates of an inbox, in F, aged by the message's
+// travel and the sender's own ball age.
 int TeammatesOf(const uchile_msgs::team_inbox_t& inbox, int team, int player, double now, const TeamFrame& frame,
                 std::array<localization::TeammateBall, 3>* teammates) {
   int n = 0;
@@ -178,8 +185,12 @@ void FillBelief(const localization::Localization::Output& estimate, const TeamFr
   belief->x = p.x();
   belief->y = p.y();
   belief->theta = localization::WrapAngle(frame.MapHeading(estimate.pose.theta));
+  // Turning by pi negates x and y but not theta: their cross terms change sign.
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) belief->pose_covariance[r][c] = estimate.covariance(r, c);
+    for (int c = 0; c < 3; ++c) {
+      const bool cross = (r == 2) != (c == 2);
+      belief->pose_covariance[r][c] = (frame.turned && cross ? -1 : 1) * estimate.covariance(r, c);
+    }
   }
   belief->pose_dispersion = estimate.dispersion;
   const Eigen::Vector2d ball = frame.Map(estimate.ball), velocity = frame.Map(estimate.ball_velocity);
