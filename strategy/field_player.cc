@@ -1,0 +1,144 @@
+#include "strategy/field_player.h"
+
+#include <cmath>
+#include <limits>
+
+#include "strategy/params_check.h"
+
+namespace uchile::strategy {
+
+const char* FieldPlayerStateName(FieldPlayerState state) {
+  switch (state) {
+    case FieldPlayerState::kSearchingBall: return "searching ball";
+    case FieldPlayerState::kPositioning: return "positioning";
+    case FieldPlayerState::kGoingToBall: return "going to ball";
+    case FieldPlayerState::kLookingToObjective: return "looking to objective";
+  }
+  return "?";
+}
+
+FieldPlayer::FieldPlayer(const Params& params, const FieldSpec& field)
+    : params_(params), p_W_opponent_goal_(field.length / 2, 0) {
+  trace_.reserve(64);
+}
+
+void FieldPlayer::Enter(FieldPlayerState to, Condition condition, double time) {
+  trace_.push_back({time, static_cast<std::int8_t>(state_), static_cast<std::int8_t>(to), condition});
+  state_ = to;
+  entered_time_ = time;
+}
+
+double FieldPlayer::BallCost(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_W_ball) const {
+  const Eigen::Vector2d d = p_W_ball - x_W.head<2>();
+  const double distance = d.norm();
+  if (distance < 1e-6) return 0;
+  const double bearing = std::remainder(std::atan2(d.y(), d.x()) - x_W.z(), 2 * M_PI);
+  return distance + params_.angle_weight * std::abs(bearing);
+}
+
+bool FieldPlayer::CanGoToBall(const WorldModel& world, const BallKnowledge& ball) const {
+  if (ball.lost) return false;
+  const double own = BallCost(world.x_W, ball.p_W_ball);
+  // The next field player (the goalie does not count, §5.5.2) and whether any
+  // other field player is going already.
+  double next = std::numeric_limits<double>::infinity();
+  bool other_going = false;
+  for (const TeammateInfo& t : world.teammates) {
+    if (t.message_age > params_.teammate_timeout || t.role == Role::kGoalie) continue;
+    next = std::min(next, BallCost(t.x_W, ball.p_W_ball));
+    other_going = other_going || t.going_to_ball;
+  }
+  if (own + params_.closer_margin <= next) return true;  // clearly the closest
+  return own <= next && !other_going;                      // closest, slightly: nobody else goes
+}
+
+void FieldPlayer::Update(const WorldModel& world, Output* out) {
+  if (!entered_time_set_) {
+    entered_time_ = world.time;
+    entered_time_set_ = true;
+  }
+  const BallKnowledge ball = AssessBall(world, params_.ball_known_age, params_.teammate_timeout);
+
+  // "Ball kicked": own kick, or a kick a teammate reported since the last tick.
+  bool kicked = world.kicked;
+  Eigen::Vector2d p_W_kick_target = world.p_W_kick_target;
+  if (!kicked) {
+    for (const TeammateInfo& t : world.teammates) {
+      if (t.message_age <= params_.teammate_timeout && t.kicked) {
+        kicked = true;
+        p_W_kick_target = t.p_W_kick_target;
+        break;
+      }
+    }
+  }
+
+  switch (state_) {
+    case FieldPlayerState::kSearchingBall:
+    case FieldPlayerState::kPositioning:
+      if (kicked) {
+        p_W_kick_target_ = p_W_kick_target;
+        Enter(FieldPlayerState::kLookingToObjective, Condition::kBallKicked, world.time);
+      } else if (CanGoToBall(world, ball)) {
+        Enter(FieldPlayerState::kGoingToBall, Condition::kCanGoToBall, world.time);
+      } else if (state_ == FieldPlayerState::kSearchingBall && ball.seen) {
+        Enter(FieldPlayerState::kPositioning, Condition::kBallSeen, world.time);
+      } else if (state_ == FieldPlayerState::kSearchingBall && ball.found_by_teammate) {
+        Enter(FieldPlayerState::kPositioning, Condition::kBallFound, world.time);
+      } else if (state_ == FieldPlayerState::kPositioning && ball.lost) {
+        Enter(FieldPlayerState::kSearchingBall, Condition::kBallLost, world.time);
+      }
+      break;
+    case FieldPlayerState::kGoingToBall:
+      if (kicked) {
+        p_W_kick_target_ = p_W_kick_target;
+        Enter(FieldPlayerState::kLookingToObjective, Condition::kBallKicked, world.time);
+      } else if (!world.kicking && !CanGoToBall(world, ball)) {
+        Enter(FieldPlayerState::kPositioning, Condition::kAnotherPlayerGoesToBall, world.time);
+      }
+      break;
+    case FieldPlayerState::kLookingToObjective:
+      if (world.time - entered_time_ >= params_.look_time) {
+        Enter(FieldPlayerState::kSearchingBall, Condition::kAfterShortTime, world.time);
+      }
+      break;
+  }
+
+  out->state = state_;
+  BehaviourCommand& c = out->command;
+  c = BehaviourCommand{};
+  switch (state_) {
+    case FieldPlayerState::kSearchingBall:
+      c.behaviour = HighLevelBehaviour::kFieldSearchBall;
+      break;
+    case FieldPlayerState::kPositioning:
+      c.behaviour = HighLevelBehaviour::kPositionInField;
+      c.has_target = true;
+      c.p_W_target = ball.p_W_ball;  // the ball attracts; the role picks the positioning object
+      break;
+    case FieldPlayerState::kGoingToBall:
+      c.behaviour = HighLevelBehaviour::kGoToBallAndKick;
+      c.has_target = true;
+      c.p_W_target = ball.p_W_ball;
+      c.p_W_kick_target = p_W_opponent_goal_;  // "always aimed at the opposite goal"
+      break;
+    case FieldPlayerState::kLookingToObjective:
+      c.behaviour = HighLevelBehaviour::kLookKickTarget;
+      c.has_target = true;
+      c.p_W_target = p_W_kick_target_;
+      break;
+  }
+  // §5.1.2: localize when too uncertain, except while attempting a kick.
+  c.localize = !world.kicking && state_ != FieldPlayerState::kGoingToBall &&
+               world.pose_sigma.head<2>().norm() > params_.localize_sigma;
+}
+
+void ReadParams(ParamReader& reader, FieldPlayer::Params* params) {
+  ReadInRange(reader, "closer_margin", 0.0, 3.0, "m", &params->closer_margin);
+  ReadInRange(reader, "angle_weight", 0.0, 5.0, "m/rad", &params->angle_weight);
+  ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);
+  ReadInRange(reader, "ball_known_age", 0.0, 60.0, "s", &params->ball_known_age);
+  ReadInRange(reader, "teammate_timeout", 0.0, 60.0, "s", &params->teammate_timeout);
+  ReadInRange(reader, "localize_sigma", 0.0, 10.0, "m", &params->localize_sigma);
+}
+
+}  // namespace uchile::strategy

@@ -1,0 +1,90 @@
+#pragma once
+// FieldPlayer: the field players' four-state machine of report §5.5.2
+// (Figure 13). Attackers, supporting attackers and defenders share it (§5.4);
+// the role changes only where "Position in the Field" places the robot.
+//
+// Requires: a WorldModel per strategy tick.
+// Provides: the state, the high-level behaviour of §5.3.3 that it runs, with
+//   its target, whether to help localization (§5.1.2), and a trace of state
+//   changes (Transition) to read and log.
+// Parameters: FieldPlayer::Params, shipped in config/strategy/field_player.yaml.
+// Frames: W, +x toward the opponent goal; metres, radians, seconds.
+// Throws: ReadParams throws ConfigError naming the file and key. Update does
+//   not throw.
+//
+// States and transitions (one per Update at most, checked in this order):
+//   searching ball  --ball kicked--> looking to objective
+//                   --can go to ball--> going to ball
+//                   --ball seen--> positioning
+//                   --ball found--> positioning
+//   positioning     --ball kicked--> looking to objective
+//                   --can go to ball--> going to ball
+//                   --ball lost--> searching ball
+//   going to ball   --ball kicked--> looking to objective
+//                   --another player goes to ball (never during a kick)--> positioning
+//   looking to obj. --after short time--> searching ball
+// "Ball kicked" is anyone's kick, the goalie's too (§5.5.2).
+
+#include <cstdint>
+#include <vector>
+
+#include "common/config.h"
+#include "common/field.h"
+#include "strategy/behaviour.h"
+#include "strategy/world_model.h"
+
+namespace uchile::strategy {
+
+enum class FieldPlayerState : std::int8_t {
+  kSearchingBall = 0,
+  kPositioning = 1,
+  kGoingToBall = 2,
+  kLookingToObjective = 3,
+};
+const char* FieldPlayerStateName(FieldPlayerState state);
+
+class FieldPlayer {
+ public:
+  struct Params {
+    double closer_margin = 0.50;   ///< [m] this much closer than the next field player: go regardless
+    double angle_weight = 0.20;    ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)
+    double look_time = 2.0;        ///< [s] looking to objective before searching ("about two seconds")
+    double ball_known_age = 3.0;   ///< [s] a sighting this old still counts as knowing the ball
+    double teammate_timeout = 1.0; ///< [s] older team messages are ignored
+    double localize_sigma = 0.30;  ///< [m] own position standard deviation above which to help localization
+  };
+
+  struct Output {
+    FieldPlayerState state = FieldPlayerState::kSearchingBall;
+    BehaviourCommand command;
+  };
+
+  FieldPlayer(const Params& params, const FieldSpec& field);
+
+  void Update(const WorldModel& world, Output* out);
+
+  FieldPlayerState state() const { return state_; }
+  const std::vector<Transition>& trace() const { return trace_; }
+  void ClearTrace() { trace_.clear(); }
+
+  /// The condition "can go to ball" of §5.5.2 (exposed for tests).
+  bool CanGoToBall(const WorldModel& world, const BallKnowledge& ball) const;
+  /// The distance measure of §5.1.2 from pose x_W (x, y, theta) to the ball:
+  /// |ball - p| + angle_weight |bearing of the ball from the heading|.
+  double BallCost(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_W_ball) const;
+
+ private:
+  void Enter(FieldPlayerState to, Condition condition, double time);
+
+  Params params_;
+  Eigen::Vector2d p_W_opponent_goal_;
+  FieldPlayerState state_ = FieldPlayerState::kSearchingBall;
+  double entered_time_ = 0;
+  bool entered_time_set_ = false;
+  Eigen::Vector2d p_W_kick_target_ = Eigen::Vector2d::Zero();
+  std::vector<Transition> trace_;
+};
+
+void ReadParams(ParamReader& reader, FieldPlayer::Params* params);
+
+}  // namespace uchile::strategy
