@@ -250,9 +250,8 @@ TEST_F(GoalieTest, LookingToObjectiveSearchesAfterAShortTimeAndNotBefore) {
   Reach(S::kLookingToObjective);
   const double entered = goalie_.trace().back().time;
   // Nothing else moves it: the ball seen in the area, a teammate seeing it.
-  while (time_ < entered + 1.95) {
-    EXPECT_EQ(Step(Sees(-2.3, 0)), S::kLookingToObjective);
-    EXPECT_EQ(Step(TeammateSees()), S::kLookingToObjective);
+  for (int i = 0; time_ < entered + 1.95; ++i) {
+    EXPECT_EQ(Step(i % 2 == 0 ? Sees(-2.3, 0) : TeammateSees()), S::kLookingToObjective);
   }
   time_ = entered + 2.0;
   EXPECT_EQ(Step(Sees(-2.3, 0)), S::kSearchingBall);

@@ -1,0 +1,292 @@
+// The field players' state machine of report §5.5.2. Frame W: the robot at
+// the centre spot facing +x (the opponent goal at (2.7, 0)); metres, seconds.
+#include "strategy/field_player.h"
+
+#include <gtest/gtest.h>
+
+#include "strategy/test/strategy_test_util.h"
+
+namespace uchile::strategy {
+namespace {
+
+using testing::Teammate;
+using testing::TestField;
+using S = FieldPlayerState;
+
+class FieldPlayerTest : public ::testing::Test {
+ protected:
+  FieldPlayerTest() : player_(FieldPlayer::Params{}, TestField()) {}
+
+  /// The robot at (0, 0) facing +x, a goalie and two field players far
+  /// behind; nobody knows the ball.
+  WorldModel Quiet() {
+    WorldModel w;
+    w.time = time_;
+    w.player = 3;
+    w.role = Role::kAttacker;
+    w.x_W = {0, 0, 0};
+    w.teammates.push_back(Teammate(1, Role::kGoalie, -2.5, 0));
+    w.teammates.push_back(Teammate(2, Role::kDefender, -1.5, 0.5));
+    w.teammates.push_back(Teammate(4, Role::kSupportingAttacker, -1.5, -0.5));
+    return w;
+  }
+  /// The robot sees the ball at (1, 0); teammate `near` (index 1 or 2) stands
+  /// `gap` metres from it, facing it, or no one is near when near < 0.
+  WorldModel Sees(int near = -1, double gap = 0) {
+    WorldModel w = Quiet();
+    w.ball_seen = true;
+    w.ball_age = 0;
+    w.p_W_ball = {1, 0};
+    if (near >= 0) w.teammates[near].x_W = {1 - gap, 0, 0};
+    return w;
+  }
+  /// A teammate close to the ball at (1, 0) sees it; the robot does not.
+  WorldModel TeammateSees() {
+    WorldModel w = Quiet();
+    w.teammates[1].x_W = {0.8, 0, 0};
+    w.teammates[1].p_W_ball = {1, 0};
+    w.teammates[1].ball_age = 0;
+    return w;
+  }
+  WorldModel TeammateKicked(int index) {
+    WorldModel w = Quiet();
+    w.teammates[index].kicked = true;
+    w.teammates[index].p_W_kick_target = {2.7, 0.3};
+    return w;
+  }
+
+  S Step(const WorldModel& w) {
+    FieldPlayer::Output out;
+    player_.Update(w, &out);
+    time_ += 0.1;
+    EXPECT_EQ(out.state, player_.state());
+    last_ = out;
+    return out.state;
+  }
+  void Reach(S target) {
+    if (target == S::kSearchingBall) return;
+    if (target == S::kPositioning) {
+      ASSERT_EQ(Step(Sees(1, 0.2)), S::kPositioning);
+      return;
+    }
+    ASSERT_EQ(Step(Sees()), S::kGoingToBall);
+    if (target == S::kGoingToBall) return;
+    WorldModel w = Sees();
+    w.kicked = true;
+    w.p_W_kick_target = {2.7, 0};
+    ASSERT_EQ(Step(w), S::kLookingToObjective);
+  }
+  Condition LastCondition() const { return player_.trace().back().condition; }
+
+  FieldPlayer player_;
+  double time_ = 20;
+  FieldPlayer::Output last_;
+};
+
+// ---- searching ball ----
+
+TEST_F(FieldPlayerTest, SearchingStaysWhileNobodyKnowsTheBall) {
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(Step(Quiet()), S::kSearchingBall);
+  time_ += 100;
+  EXPECT_EQ(Step(Quiet()), S::kSearchingBall);
+  EXPECT_TRUE(player_.trace().empty());
+  EXPECT_EQ(last_.command.behaviour, HighLevelBehaviour::kFieldSearchBall);
+}
+
+TEST_F(FieldPlayerTest, SearchingPositionsWhenItSeesTheBallAndAnotherIsCloser) {
+  EXPECT_EQ(Step(Sees(1, 0.2)), S::kPositioning);
+  EXPECT_EQ(LastCondition(), Condition::kBallSeen);
+  EXPECT_EQ(last_.command.behaviour, HighLevelBehaviour::kPositionInField);
+}
+
+TEST_F(FieldPlayerTest, SearchingPositionsWhenATeammateFindsTheBall) {
+  EXPECT_EQ(Step(TeammateSees()), S::kPositioning);
+  EXPECT_EQ(LastCondition(), Condition::kBallFound);
+  EXPECT_TRUE(last_.command.p_W_target.isApprox(Eigen::Vector2d(1, 0)));
+}
+
+TEST_F(FieldPlayerTest, SearchingGoesToBallWhenItCanGo) {
+  EXPECT_EQ(Step(Sees()), S::kGoingToBall);
+  EXPECT_EQ(LastCondition(), Condition::kCanGoToBall);
+}
+
+TEST_F(FieldPlayerTest, SearchingLooksToTheObjectiveWhenATeammateKicks) {
+  EXPECT_EQ(Step(TeammateKicked(1)), S::kLookingToObjective);
+  EXPECT_EQ(LastCondition(), Condition::kBallKicked);
+}
+
+// ---- positioning ----
+
+TEST_F(FieldPlayerTest, PositioningStaysWhileAnotherPlayerIsCloser) {
+  Reach(S::kPositioning);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(Step(Sees(1, 0.2)), S::kPositioning);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(Step(TeammateSees()), S::kPositioning);
+  EXPECT_EQ(player_.trace().size(), 1u);
+}
+
+TEST_F(FieldPlayerTest, PositioningGoesToBallWhenFiftyCentimetresCloserThanTheNextPlayer) {
+  Reach(S::kPositioning);
+  // Own cost 1.0 m; teammate 1.45 m from the ball, facing it: only 45 cm more.
+  WorldModel w = Sees(1, 1.45);
+  w.teammates[1].going_to_ball = true;
+  EXPECT_EQ(Step(w), S::kPositioning);
+  w = Sees(1, 1.51);  // 51 cm more: goes although the other is going too
+  w.teammates[1].going_to_ball = true;
+  EXPECT_EQ(Step(w), S::kGoingToBall);
+  EXPECT_EQ(LastCondition(), Condition::kCanGoToBall);
+}
+
+TEST_F(FieldPlayerTest, SlightlyClosestGoesOnlyWhenNoOtherFieldPlayerIsGoing) {
+  Reach(S::kPositioning);
+  WorldModel w = Sees(1, 1.2);  // 20 cm farther than the robot
+  w.teammates[1].going_to_ball = true;
+  EXPECT_EQ(Step(w), S::kPositioning);
+  w.teammates[1].going_to_ball = false;
+  w.teammates[0].going_to_ball = true;  // the goalie going does not count
+  EXPECT_EQ(Step(w), S::kGoingToBall);
+}
+
+TEST_F(FieldPlayerTest, TheGoalieNearerTheBallDoesNotStopAFieldPlayer) {
+  Reach(S::kPositioning);
+  WorldModel w = Sees();
+  w.teammates[0].x_W = {0.9, 0, 0};
+  EXPECT_EQ(Step(w), S::kGoingToBall);
+}
+
+TEST_F(FieldPlayerTest, TheDistanceMeasureFavoursAPlayerFacingTheBall) {
+  FieldPlayer p(FieldPlayer::Params{}, TestField());
+  const Eigen::Vector2d ball(1, 0);
+  EXPECT_NEAR(p.BallCost({0, 0, 0}, ball), 1.0, 1e-12);
+  EXPECT_NEAR(p.BallCost({0, 0, M_PI / 2}, ball), 1.0 + 0.20 * M_PI / 2, 1e-12);
+  EXPECT_NEAR(p.BallCost({2, 0, 0}, ball), 1.0 + 0.20 * M_PI, 1e-12);
+}
+
+TEST_F(FieldPlayerTest, PositioningSearchesWhenTheBallIsLost) {
+  Reach(S::kPositioning);
+  EXPECT_EQ(Step(Quiet()), S::kSearchingBall);
+  EXPECT_EQ(LastCondition(), Condition::kBallLost);
+}
+
+TEST_F(FieldPlayerTest, PositioningLooksToTheObjectiveWhenAnyPlayerKicksTheGoalieToo) {
+  Reach(S::kPositioning);
+  EXPECT_EQ(Step(TeammateKicked(0)), S::kLookingToObjective);
+  EXPECT_EQ(LastCondition(), Condition::kBallKicked);
+  EXPECT_EQ(last_.command.behaviour, HighLevelBehaviour::kLookKickTarget);
+  EXPECT_TRUE(last_.command.p_W_target.isApprox(Eigen::Vector2d(2.7, 0.3)));
+}
+
+TEST_F(FieldPlayerTest, AKickInAStaleMessageIsIgnored) {
+  Reach(S::kPositioning);
+  WorldModel w = TeammateKicked(1);
+  w.teammates[1].message_age = 5;
+  w.teammates[2].x_W = {0.8, 0, 0};  // keeps the ball known and another closer
+  w.teammates[2].p_W_ball = {1, 0};
+  w.teammates[2].ball_age = 0;
+  EXPECT_EQ(Step(w), S::kPositioning);
+}
+
+// ---- going to ball ----
+
+TEST_F(FieldPlayerTest, GoingToBallStaysWhileItCanGo) {
+  Reach(S::kGoingToBall);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(Step(Sees()), S::kGoingToBall);
+  EXPECT_EQ(last_.command.behaviour, HighLevelBehaviour::kGoToBallAndKick);
+  EXPECT_TRUE(last_.command.p_W_kick_target.isApprox(Eigen::Vector2d(2.7, 0)));  // the opposite goal
+}
+
+TEST_F(FieldPlayerTest, GoingToBallLooksToTheObjectiveWhenItKicked) {
+  Reach(S::kGoingToBall);
+  WorldModel w = Sees();
+  w.kicked = true;
+  w.p_W_kick_target = {2.7, -0.2};
+  EXPECT_EQ(Step(w), S::kLookingToObjective);
+  EXPECT_EQ(LastCondition(), Condition::kBallKicked);
+  EXPECT_TRUE(last_.command.p_W_target.isApprox(Eigen::Vector2d(2.7, -0.2)));
+}
+
+TEST_F(FieldPlayerTest, GoingToBallPositionsWhenAnotherPlayerGoesToBall) {
+  Reach(S::kGoingToBall);
+  EXPECT_EQ(Step(Sees(1, 0.2)), S::kPositioning);
+  EXPECT_EQ(LastCondition(), Condition::kAnotherPlayerGoesToBall);
+}
+
+TEST_F(FieldPlayerTest, AnotherPlayerGoingCannotInterruptAKick) {
+  Reach(S::kGoingToBall);
+  WorldModel w = Sees(1, 0.2);
+  w.kicking = true;
+  EXPECT_EQ(Step(w), S::kGoingToBall);
+  w = Quiet();
+  w.kicking = true;
+  EXPECT_EQ(Step(w), S::kGoingToBall);
+}
+
+// ---- looking to objective ----
+
+TEST_F(FieldPlayerTest, LookingToObjectiveSearchesAfterAShortTimeAndNotBefore) {
+  Reach(S::kLookingToObjective);
+  const double entered = player_.trace().back().time;
+  // Nothing else moves it: the ball near, a teammate's kick, the ball lost.
+  for (int i = 0; time_ < entered + 1.95; ++i) {
+    const WorldModel w = i % 3 == 0 ? Sees() : i % 3 == 1 ? TeammateKicked(1) : Quiet();
+    EXPECT_EQ(Step(w), S::kLookingToObjective);
+  }
+  time_ = entered + 2.0;
+  EXPECT_EQ(Step(Sees()), S::kSearchingBall);
+  EXPECT_EQ(LastCondition(), Condition::kAfterShortTime);
+}
+
+// ---- localization help, trace, parameters ----
+
+TEST_F(FieldPlayerTest, AsksForLocalizationWhenUncertainExceptWhileGoingToBall) {
+  WorldModel w = Sees(1, 0.2);
+  w.pose_sigma = {0.4, 0.3, 0.1};
+  Step(w);
+  EXPECT_EQ(last_.state, S::kPositioning);
+  EXPECT_TRUE(last_.command.localize);
+  w = Sees();
+  w.pose_sigma = {0.4, 0.3, 0.1};
+  Step(w);
+  EXPECT_EQ(last_.state, S::kGoingToBall);
+  EXPECT_FALSE(last_.command.localize);
+  w.pose_sigma = {0.1, 0.1, 0.1};
+  w.kicked = true;
+  Step(w);
+  EXPECT_FALSE(last_.command.localize);
+}
+
+TEST_F(FieldPlayerTest, TraceRecordsEveryChange) {
+  Reach(S::kLookingToObjective);
+  const auto& trace = player_.trace();
+  ASSERT_EQ(trace.size(), 2u);
+  EXPECT_EQ(trace[0].from, static_cast<std::int8_t>(S::kSearchingBall));
+  EXPECT_EQ(trace[0].to, static_cast<std::int8_t>(S::kGoingToBall));
+  EXPECT_EQ(trace[0].condition, Condition::kCanGoToBall);
+  EXPECT_DOUBLE_EQ(trace[1].time, 20.1);
+  EXPECT_EQ(trace[1].condition, Condition::kBallKicked);
+}
+
+TEST(FieldPlayerParams, ShippedFileLoadsAndBadValuesNameFileAndKey) {
+  ParamReader reader = ParamReader::FromFile(testing::ShippedConfig("field_player.yaml"));
+  FieldPlayer::Params p;
+  p.closer_margin = 0;
+  ReadParams(reader, &p);
+  reader.Finish();
+  EXPECT_DOUBLE_EQ(p.closer_margin, 0.50);
+  auto message = [](const char* yaml) {
+    try {
+      ParamReader r = ParamReader::FromString(yaml, "field_player.yaml");
+      FieldPlayer::Params q;
+      ReadParams(r, &q);
+      r.Finish();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("closer_margin: -1").find("field_player.yaml: closer_margin"), std::string::npos);
+  EXPECT_NE(message("angle_weight: [1]").find("field_player.yaml: angle_weight"), std::string::npos);
+  EXPECT_NE(message("look_time: 100").find("field_player.yaml: look_time"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace uchile::strategy
