@@ -12,6 +12,7 @@ const char* RoleRuleName(RoleRule rule) {
     case RoleRule::kSupporterNearestOwnGoal: return "supporting attacker is nearest its own goal";
     case RoleRule::kDefenderNoLongerLast: return "defender is no longer the last player";
     case RoleRule::kRepair: return "roles assigned afresh";
+    case RoleRule::kGoalieFixed: return "the goalie is fixed";
   }
   return "?";
 }
@@ -33,19 +34,23 @@ void RoleAssigner::Update(const std::vector<TeamPlayer>& team, std::vector<Role>
   roles->resize(team.size());
   for (std::size_t i = 0; i < team.size(); ++i) (*roles)[i] = team[i].role;
 
-  // The field players: active and not the goalie (whose role is fixed).
+  auto set = [&](std::size_t i, Role to, RoleRule rule) {
+    changes->push_back({team[i].player, (*roles)[i], to, rule});
+    (*roles)[i] = to;
+  };
+  // The goalie's role is fixed; the field players are the other active ones.
   std::vector<std::size_t> field;
   for (std::size_t i = 0; i < team.size(); ++i) {
-    if (team[i].active && team[i].role != Role::kGoalie) field.push_back(i);
+    if (team[i].player == params_.goalie_player) {
+      if (team[i].role != Role::kGoalie) set(i, Role::kGoalie, RoleRule::kGoalieFixed);
+    } else if (team[i].active) {
+      field.push_back(i);
+    }
   }
   if (field.empty()) return;
 
   auto own = [&](std::size_t i) { return (team[i].p_W - p_W_own_goal_).norm(); };
   auto opp = [&](std::size_t i) { return (team[i].p_W - p_W_opponent_goal_).norm(); };
-  auto set = [&](std::size_t i, Role to, RoleRule rule) {
-    changes->push_back({team[i].player, (*roles)[i], to, rule});
-    (*roles)[i] = to;
-  };
   // Whether player i leads every other field player toward a goal by the margin.
   auto nearest = [&](std::size_t i, auto distance) {
     for (std::size_t j : field) {
@@ -122,6 +127,11 @@ void RoleAssigner::Update(const std::vector<TeamPlayer>& team, std::vector<Role>
 
 void ReadParams(ParamReader& reader, RoleAssigner::Params* params) {
   ReadInRange(reader, "goal_distance_margin", 0.0, 2.0, "m", &params->goal_distance_margin);
+  reader.Read("goalie_player", &params->goalie_player);
+  if (params->goalie_player < 1 || params->goalie_player > 4) {
+    throw ConfigError(reader.Where("goalie_player") + ": expected a player number 1..4, got " +
+                      std::to_string(params->goalie_player));
+  }
 }
 
 }  // namespace uchile::strategy

@@ -13,8 +13,9 @@
 // Throws: ReadParams throws ConfigError naming the file and key. Update does
 //   not throw.
 //
-// Rules, for the field players (the goalie keeps its role; nobody else becomes
-// goalie). Changes are exchanges of two roles, or a move into a role nobody
+// The goalie is fixed: player `goalie_player` is always the goalie and nobody
+// else ever is (a field player claiming the role is repaired). Rules, for the
+// field players: Changes are exchanges of two roles, or a move into a role nobody
 // holds, so no two field players ever share a role (decision 0009):
 //   1. supporting attacker -> attacker, when it goes for the ball while being
 //      the nearest to the opponent goal; the attacker, whose role the other
@@ -55,6 +56,7 @@ enum class RoleRule : std::int8_t {
   kSupporterNearestOwnGoal,///< rule 2: supporting attacker -> defender (defender -> supporting attacker)
   kDefenderNoLongerLast,   ///< rule 2 with the supporting role free: defender -> supporting attacker
   kRepair,                 ///< roles assigned afresh
+  kGoalieFixed,            ///< the goalie player is set to goalie
 };
 const char* RoleRuleName(RoleRule rule);
 
@@ -68,14 +70,15 @@ struct RoleChange {
 class RoleAssigner {
  public:
   struct Params {
-    double goal_distance_margin = 0.10;  ///< [m] lead needed to count as nearer a goal than the role holder
+    double goal_distance_margin = 0.10;  ///< [m] lead needed to count as nearer a goal than the others
+    int goalie_player = 1;               ///< the player number of the goalie (fixed)
   };
 
   RoleAssigner(const Params& params, const FieldSpec& field);
 
   /// The next role of each player of `team` (same order) into `roles`; the
-  /// changes made go into `changes` (cleared first). Inactive players keep
-  /// their roles and take no part.
+  /// changes made go into `changes` (cleared first). Inactive field players
+  /// keep their roles and take no part; the goalie is always the goalie.
   void Update(const std::vector<TeamPlayer>& team, std::vector<Role>* roles,
               std::vector<RoleChange>* changes) const;
 
