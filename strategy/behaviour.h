@@ -38,16 +38,16 @@ struct BehaviourCommand {
 
 /// The conditions of report §5.5.1 and §5.5.2 that fire transitions.
 enum class Condition : std::int8_t {
-  kBallLost,                  ///< nobody in the team knows where the ball is
-  kBallFound,                 ///< a teammate sees the ball
-  kBallKicked,                ///< a kick just ended (own; for field players anyone's)
-  kBallSeen,                  ///< the robot itself sees the ball
-  kBallNotSeen,               ///< the robot no longer sees it, a teammate still knows (decision 0009)
-  kAfterShortTime,            ///< the state's time is up
-  kBallReachable,             ///< goalie: in or next to the area, or clearly closest near the goal
-  kBallUnreachable,           ///< goalie: the previous one is false and no kick is under way
-  kCanGoToBall,               ///< field player: clearly closest, or closest and nobody else goes
-  kAnotherPlayerGoesToBall,   ///< field player: the previous one is false and no kick is under way
+  kBallLost,         ///< nobody in the team knows where the ball is
+  kBallFound,        ///< a teammate sees the ball
+  kBallKicked,       ///< a kick just ended (own; for field players anyone's)
+  kBallSeen,         ///< the robot itself sees the ball
+  kBallNotSeen,      ///< the robot no longer sees it, a teammate still knows (decision 0009)
+  kAfterShortTime,   ///< the state's time is up
+  kBallReachable,    ///< goalie: in or next to the area, or clearly closest near the goal
+  kBallUnreachable,  ///< goalie: the previous one is false and no kick is under way
+  kCanGoToBall,      ///< field player: clearly closest, or closest and nobody else goes
+  kAnotherPlayerGoesToBall,  ///< field player: the previous one is false and no kick is under way
 };
 const char* ConditionName(Condition condition);
 

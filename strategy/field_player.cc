@@ -9,10 +9,14 @@ namespace uchile::strategy {
 
 const char* FieldPlayerStateName(FieldPlayerState state) {
   switch (state) {
-    case FieldPlayerState::kSearchingBall: return "searching ball";
-    case FieldPlayerState::kPositioning: return "positioning";
-    case FieldPlayerState::kGoingToBall: return "going to ball";
-    case FieldPlayerState::kLookingToObjective: return "looking to objective";
+    case FieldPlayerState::kSearchingBall:
+      return "searching ball";
+    case FieldPlayerState::kPositioning:
+      return "positioning";
+    case FieldPlayerState::kGoingToBall:
+      return "going to ball";
+    case FieldPlayerState::kLookingToObjective:
+      return "looking to objective";
   }
   return "?";
 }
@@ -23,7 +27,8 @@ FieldPlayer::FieldPlayer(const Params& params, const FieldSpec& field)
 }
 
 void FieldPlayer::Enter(FieldPlayerState to, Condition condition, double time) {
-  trace_.push_back({time, static_cast<std::int8_t>(state_), static_cast<std::int8_t>(to), condition});
+  trace_.push_back(
+      {time, static_cast<std::int8_t>(state_), static_cast<std::int8_t>(to), condition});
   state_ = to;
   entered_time_ = time;
 }
@@ -49,7 +54,7 @@ bool FieldPlayer::CanGoToBall(const WorldModel& world, const BallKnowledge& ball
     other_going = other_going || t.going_to_ball;
   }
   if (own + params_.closer_margin <= next) return true;  // clearly the closest
-  return own <= next && !other_going;                      // closest, slightly: nobody else goes
+  return own <= next && !other_going;                    // closest, slightly: nobody else goes
 }
 
 void FieldPlayer::Update(const WorldModel& world, Output* out) {

@@ -46,12 +46,15 @@ const char* FieldPlayerStateName(FieldPlayerState state);
 class FieldPlayer {
  public:
   struct Params {
-    double closer_margin = 0.50;   ///< [m] this much closer than the next field player: go regardless
-    double angle_weight = 0.20;    ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)
-    double look_time = 2.0;        ///< [s] looking to objective before searching ("about two seconds")
-    double ball_known_age = 3.0;   ///< [s] a sighting this old still counts as knowing the ball
-    double teammate_timeout = 1.0; ///< [s] older team messages are ignored
-    double localize_sigma = 0.30;  ///< [m] own position standard deviation above which to help localization
+    double closer_margin =
+        0.50;  ///< [m] this much closer than the next field player: go regardless
+    double angle_weight =
+        0.20;  ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)
+    double look_time = 2.0;  ///< [s] looking to objective before searching ("about two seconds")
+    double ball_known_age = 3.0;    ///< [s] a sighting this old still counts as knowing the ball
+    double teammate_timeout = 1.0;  ///< [s] older team messages are ignored
+    double localize_sigma =
+        0.30;  ///< [m] own position standard deviation above which to help localization
   };
 
   struct Output {

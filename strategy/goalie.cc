@@ -9,11 +9,16 @@ namespace uchile::strategy {
 
 const char* GoalieStateName(GoalieState state) {
   switch (state) {
-    case GoalieState::kSearchingBall: return "searching the ball";
-    case GoalieState::kDefendingBallSeen: return "defending goal, ball seen";
-    case GoalieState::kDefendingBallNotSeen: return "defending goal, ball not seen";
-    case GoalieState::kGoingToBall: return "going to ball";
-    case GoalieState::kLookingToObjective: return "looking to objective";
+    case GoalieState::kSearchingBall:
+      return "searching the ball";
+    case GoalieState::kDefendingBallSeen:
+      return "defending goal, ball seen";
+    case GoalieState::kDefendingBallNotSeen:
+      return "defending goal, ball not seen";
+    case GoalieState::kGoingToBall:
+      return "going to ball";
+    case GoalieState::kLookingToObjective:
+      return "looking to objective";
   }
   return "?";
 }
@@ -27,7 +32,8 @@ Goalie::Goalie(const Params& params, const FieldSpec& field)
 }
 
 void Goalie::Enter(GoalieState to, Condition condition, double time) {
-  trace_.push_back({time, static_cast<std::int8_t>(state_), static_cast<std::int8_t>(to), condition});
+  trace_.push_back(
+      {time, static_cast<std::int8_t>(state_), static_cast<std::int8_t>(to), condition});
   state_ = to;
   entered_time_ = time;
 }
@@ -145,8 +151,9 @@ void ReadParams(ParamReader& reader, Goalie::Params* params) {
   ReadInRange(reader, "defend_distance", 0.0, 2.0, "m", &params->defend_distance);
   ReadInRange(reader, "defend_distance_not_seen", 0.0, 2.0, "m", &params->defend_distance_not_seen);
   if (params->defend_distance_not_seen > params->defend_distance) {
-    throw ConfigError(reader.Where("defend_distance_not_seen") +
-                      ": expected no more than defend_distance (the goalie stands nearer the goal)");
+    throw ConfigError(
+        reader.Where("defend_distance_not_seen") +
+        ": expected no more than defend_distance (the goalie stands nearer the goal)");
   }
   ReadInRange(reader, "area_margin", 0.0, 1.0, "m", &params->area_margin);
   ReadInRange(reader, "closer_margin", 0.0, 3.0, "m", &params->closer_margin);

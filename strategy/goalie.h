@@ -46,14 +46,18 @@ const char* GoalieStateName(GoalieState state);
 class Goalie {
  public:
   struct Params {
-    double defend_distance = 0.70;           ///< [m] from the goal mouth centre on the goal-ball line, ball seen
-    double defend_distance_not_seen = 0.35;  ///< [m] the same, ball not seen ("nearer the goal"; decision 0009)
-    double area_margin = 0.10;               ///< [m] the ball counts as reachable this far outside the area
-    double closer_margin = 0.50;             ///< [m] out of the area: at least this much closer than any other player
-    double leave_area_goal_distance = 1.30;  ///< [m] out of the area: ball at most this far from the goal
-    double look_time = 2.0;                  ///< [s] looking to objective before searching ("about two seconds")
-    double ball_known_age = 3.0;             ///< [s] a sighting this old still counts as knowing the ball
-    double teammate_timeout = 1.0;           ///< [s] older team messages are ignored
+    double defend_distance =
+        0.70;  ///< [m] from the goal mouth centre on the goal-ball line, ball seen
+    double defend_distance_not_seen =
+        0.35;                   ///< [m] the same, ball not seen ("nearer the goal"; decision 0009)
+    double area_margin = 0.10;  ///< [m] the ball counts as reachable this far outside the area
+    double closer_margin =
+        0.50;  ///< [m] out of the area: at least this much closer than any other player
+    double leave_area_goal_distance =
+        1.30;                ///< [m] out of the area: ball at most this far from the goal
+    double look_time = 2.0;  ///< [s] looking to objective before searching ("about two seconds")
+    double ball_known_age = 3.0;    ///< [s] a sighting this old still counts as knowing the ball
+    double teammate_timeout = 1.0;  ///< [s] older team messages are ignored
   };
 
   struct Output {

@@ -8,17 +8,24 @@ namespace uchile::strategy {
 
 const char* RoleRuleName(RoleRule rule) {
   switch (rule) {
-    case RoleRule::kSupporterGoesForBall: return "supporting attacker goes for the ball nearest the opponent goal";
-    case RoleRule::kSupporterNearestOwnGoal: return "supporting attacker is nearest its own goal";
-    case RoleRule::kDefenderNoLongerLast: return "defender is no longer the last player";
-    case RoleRule::kRepair: return "roles assigned afresh";
-    case RoleRule::kGoalieFixed: return "the goalie is fixed";
+    case RoleRule::kSupporterGoesForBall:
+      return "supporting attacker goes for the ball nearest the opponent goal";
+    case RoleRule::kSupporterNearestOwnGoal:
+      return "supporting attacker is nearest its own goal";
+    case RoleRule::kDefenderNoLongerLast:
+      return "defender is no longer the last player";
+    case RoleRule::kRepair:
+      return "roles assigned afresh";
+    case RoleRule::kGoalieFixed:
+      return "the goalie is fixed";
   }
   return "?";
 }
 
 RoleAssigner::RoleAssigner(const Params& params, const FieldSpec& field)
-    : params_(params), p_W_own_goal_(-field.length / 2, 0), p_W_opponent_goal_(field.length / 2, 0) {}
+    : params_(params),
+      p_W_own_goal_(-field.length / 2, 0),
+      p_W_opponent_goal_(field.length / 2, 0) {}
 
 namespace {
 
@@ -105,20 +112,24 @@ void RoleAssigner::Update(const std::vector<TeamPlayer>& team, std::vector<Role>
   // Rule 1: the supporting attacker goes for the ball, nearest the opponent goal.
   if (s >= 0 && team[s].going_to_ball && nearest(static_cast<std::size_t>(s), opp)) {
     set(static_cast<std::size_t>(s), Role::kAttacker, RoleRule::kSupporterGoesForBall);
-    if (a >= 0) set(static_cast<std::size_t>(a), Role::kSupportingAttacker, RoleRule::kSupporterGoesForBall);
+    if (a >= 0)
+      set(static_cast<std::size_t>(a), Role::kSupportingAttacker, RoleRule::kSupporterGoesForBall);
     return;
   }
   // Rule 2: the supporting attacker is nearest its own goal.
   if (s >= 0 && nearest(static_cast<std::size_t>(s), own)) {
     set(static_cast<std::size_t>(s), Role::kDefender, RoleRule::kSupporterNearestOwnGoal);
-    if (d >= 0) set(static_cast<std::size_t>(d), Role::kSupportingAttacker, RoleRule::kSupporterNearestOwnGoal);
+    if (d >= 0)
+      set(static_cast<std::size_t>(d), Role::kSupportingAttacker,
+          RoleRule::kSupporterNearestOwnGoal);
     return;
   }
   // Rule 2, supporting role free: the defender is no longer the last player.
   if (s < 0 && d >= 0) {
     for (std::size_t j : field) {
       if (j != static_cast<std::size_t>(d) && own(j) + params_.goal_distance_margin <= own(d)) {
-        set(static_cast<std::size_t>(d), Role::kSupportingAttacker, RoleRule::kDefenderNoLongerLast);
+        set(static_cast<std::size_t>(d), Role::kSupportingAttacker,
+            RoleRule::kDefenderNoLongerLast);
         return;
       }
     }

@@ -14,9 +14,9 @@
 //   not throw.
 //
 // The goalie is fixed: player `goalie_player` is always the goalie and nobody
-// else ever is (a field player claiming the role is repaired). Rules, for the
-// field players: Changes are exchanges of two roles, or a move into a role nobody
-// holds, so no two field players ever share a role (decision 0009):
+// else ever is (a field player claiming the role is repaired). The rules for
+// the field players change roles by exchanging two, or by a move into a role
+// nobody holds, so no two field players ever share a role (decision 0009):
 //   1. supporting attacker -> attacker, when it goes for the ball while being
 //      the nearest to the opponent goal; the attacker, whose role the other
 //      player took, becomes supporting attacker.
@@ -30,7 +30,7 @@
 //   own goal defends, the nearest of the rest to the opponent goal attacks,
 //   the rest support (kRepair).
 // "Nearest" compares distances to the goal mouth centre and needs a lead of
-// `goal_distance_margin` over the role holder it displaces (hysteresis).
+// `goal_distance_margin` over every other field player (hysteresis).
 
 #include <cstdint>
 #include <vector>
@@ -44,19 +44,21 @@
 namespace uchile::strategy {
 
 struct TeamPlayer {
-  int player = 0;                                ///< 1..4
-  bool active = true;                            ///< takes part in the role rules
-  Eigen::Vector2d p_W = Eigen::Vector2d::Zero(); ///< [m] position in W
-  Role role = Role::kNone;                       ///< current role
-  bool going_to_ball = false;                    ///< its state is "going to ball"
+  int player = 0;                                 ///< 1..4
+  bool active = true;                             ///< takes part in the role rules
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< [m] position in W
+  Role role = Role::kNone;                        ///< current role
+  bool going_to_ball = false;                     ///< its state is "going to ball"
 };
 
 enum class RoleRule : std::int8_t {
-  kSupporterGoesForBall,   ///< rule 1: supporting attacker -> attacker (attacker -> supporting attacker)
-  kSupporterNearestOwnGoal,///< rule 2: supporting attacker -> defender (defender -> supporting attacker)
-  kDefenderNoLongerLast,   ///< rule 2 with the supporting role free: defender -> supporting attacker
-  kRepair,                 ///< roles assigned afresh
-  kGoalieFixed,            ///< the goalie player is set to goalie
+  kSupporterGoesForBall,     ///< rule 1: supporting attacker -> attacker (attacker -> supporting
+                             ///< attacker)
+  kSupporterNearestOwnGoal,  ///< rule 2: supporting attacker -> defender (defender -> supporting
+                             ///< attacker)
+  kDefenderNoLongerLast,  ///< rule 2 with the supporting role free: defender -> supporting attacker
+  kRepair,                ///< roles assigned afresh
+  kGoalieFixed,           ///< the goalie player is set to goalie
 };
 const char* RoleRuleName(RoleRule rule);
 
@@ -70,8 +72,9 @@ struct RoleChange {
 class RoleAssigner {
  public:
   struct Params {
-    double goal_distance_margin = 0.10;  ///< [m] lead needed to count as nearer a goal than the others
-    int goalie_player = 1;               ///< the player number of the goalie (fixed)
+    double goal_distance_margin =
+        0.10;               ///< [m] lead needed to count as nearer a goal than the others
+    int goalie_player = 1;  ///< the player number of the goalie (fixed)
   };
 
   RoleAssigner(const Params& params, const FieldSpec& field);

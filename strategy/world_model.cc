@@ -6,39 +6,60 @@ namespace uchile::strategy {
 
 const char* RoleName(Role role) {
   switch (role) {
-    case Role::kNone: return "none";
-    case Role::kGoalie: return "goalie";
-    case Role::kDefender: return "defender";
-    case Role::kSupportingAttacker: return "supporting attacker";
-    case Role::kAttacker: return "attacker";
+    case Role::kNone:
+      return "none";
+    case Role::kGoalie:
+      return "goalie";
+    case Role::kDefender:
+      return "defender";
+    case Role::kSupportingAttacker:
+      return "supporting attacker";
+    case Role::kAttacker:
+      return "attacker";
   }
   return "?";
 }
 
 const char* BehaviourName(HighLevelBehaviour behaviour) {
   switch (behaviour) {
-    case HighLevelBehaviour::kGoToBallAndKick: return "go to ball and kick";
-    case HighLevelBehaviour::kLookKickTarget: return "look kick target";
-    case HighLevelBehaviour::kPositionInField: return "position in the field";
-    case HighLevelBehaviour::kGoaliePosition: return "goalie position";
-    case HighLevelBehaviour::kFieldSearchBall: return "field search ball";
-    case HighLevelBehaviour::kGoalieSearchBall: return "goalie search ball";
+    case HighLevelBehaviour::kGoToBallAndKick:
+      return "go to ball and kick";
+    case HighLevelBehaviour::kLookKickTarget:
+      return "look kick target";
+    case HighLevelBehaviour::kPositionInField:
+      return "position in the field";
+    case HighLevelBehaviour::kGoaliePosition:
+      return "goalie position";
+    case HighLevelBehaviour::kFieldSearchBall:
+      return "field search ball";
+    case HighLevelBehaviour::kGoalieSearchBall:
+      return "goalie search ball";
   }
   return "?";
 }
 
 const char* ConditionName(Condition condition) {
   switch (condition) {
-    case Condition::kBallLost: return "ball lost";
-    case Condition::kBallFound: return "ball found";
-    case Condition::kBallKicked: return "ball kicked";
-    case Condition::kBallSeen: return "ball seen";
-    case Condition::kBallNotSeen: return "ball not seen";
-    case Condition::kAfterShortTime: return "after short time";
-    case Condition::kBallReachable: return "ball reachable";
-    case Condition::kBallUnreachable: return "ball unreachable";
-    case Condition::kCanGoToBall: return "can go to ball";
-    case Condition::kAnotherPlayerGoesToBall: return "another player goes to ball";
+    case Condition::kBallLost:
+      return "ball lost";
+    case Condition::kBallFound:
+      return "ball found";
+    case Condition::kBallKicked:
+      return "ball kicked";
+    case Condition::kBallSeen:
+      return "ball seen";
+    case Condition::kBallNotSeen:
+      return "ball not seen";
+    case Condition::kAfterShortTime:
+      return "after short time";
+    case Condition::kBallReachable:
+      return "ball reachable";
+    case Condition::kBallUnreachable:
+      return "ball unreachable";
+    case Condition::kCanGoToBall:
+      return "can go to ball";
+    case Condition::kAnotherPlayerGoesToBall:
+      return "another player goes to ball";
   }
   return "?";
 }

@@ -27,32 +27,32 @@ const char* RoleName(Role role);
 
 /// One teammate, as its last team message told it.
 struct TeammateInfo {
-  int player = 0;                                   ///< 1..4
-  Eigen::Vector3d x_W = Eigen::Vector3d::Zero();    ///< [m, m, rad] pose (x, y, theta) in W
+  int player = 0;                                 ///< 1..4
+  Eigen::Vector3d x_W = Eigen::Vector3d::Zero();  ///< [m, m, rad] pose (x, y, theta) in W
   Role role = Role::kNone;
-  std::int8_t strategy_state = 0;                   ///< its machine's state (GoalieState or FieldPlayerState value)
-  bool going_to_ball = false;                       ///< its state is "going to ball"
-  bool kicked = false;                              ///< it reported a kick in a message not seen before this tick
+  std::int8_t strategy_state = 0;  ///< its machine's state (GoalieState or FieldPlayerState value)
+  bool going_to_ball = false;      ///< its state is "going to ball"
+  bool kicked = false;             ///< it reported a kick in a message not seen before this tick
   Eigen::Vector2d p_W_kick_target = Eigen::Vector2d::Zero();  ///< [m] its last kick's target
   Eigen::Vector2d p_W_ball = Eigen::Vector2d::Zero();         ///< [m] its ball estimate
-  double ball_age = 1e9;                            ///< [s] since it saw the ball itself, when it sent
-  double message_age = 1e9;                         ///< [s] since its message was sent
+  double ball_age = 1e9;     ///< [s] since it saw the ball itself, when it sent
+  double message_age = 1e9;  ///< [s] since its message was sent
 };
 
 struct WorldModel {
-  double time = 0;                                   ///< [s] of this tick
-  int player = 0;                                    ///< own number, 1..4
-  Role role = Role::kNone;                           ///< own current role
-  Eigen::Vector3d x_W = Eigen::Vector3d::Zero();     ///< [m, m, rad] own pose in W
+  double time = 0;                                       ///< [s] of this tick
+  int player = 0;                                        ///< own number, 1..4
+  Role role = Role::kNone;                               ///< own current role
+  Eigen::Vector3d x_W = Eigen::Vector3d::Zero();         ///< [m, m, rad] own pose in W
   Eigen::Vector3d pose_sigma = Eigen::Vector3d::Zero();  ///< [m, m, rad] standard deviations of x_W
   Eigen::Vector2d p_W_ball = Eigen::Vector2d::Zero();    ///< [m] own ball estimate
   Eigen::Vector2d v_W_ball = Eigen::Vector2d::Zero();    ///< [m/s]
-  double ball_age = 1e9;                             ///< [s] since the robot saw the ball itself
-  bool ball_seen = false;                            ///< the robot sees the ball in this tick
-  bool kicking = false;                              ///< a kick of its own is under way (motion reports it)
-  bool kicked = false;                               ///< a kick of its own finished in this tick
+  double ball_age = 1e9;   ///< [s] since the robot saw the ball itself
+  bool ball_seen = false;  ///< the robot sees the ball in this tick
+  bool kicking = false;    ///< a kick of its own is under way (motion reports it)
+  bool kicked = false;     ///< a kick of its own finished in this tick
   Eigen::Vector2d p_W_kick_target = Eigen::Vector2d::Zero();  ///< [m] target of that kick
-  std::vector<TeammateInfo> teammates;               ///< the others, one entry each
+  std::vector<TeammateInfo> teammates;                        ///< the others, one entry each
 };
 
 /// The teammate's ball age now: its age when sent plus the message's age.
@@ -64,11 +64,12 @@ namespace uchile::strategy {
 
 /// What a robot knows of the ball, from itself and its teammates.
 struct BallKnowledge {
-  bool seen = false;             ///< the robot sees it now
-  bool known_by_self = false;    ///< own estimate no older than the limit
+  bool seen = false;               ///< the robot sees it now
+  bool known_by_self = false;      ///< own estimate no older than the limit
   bool found_by_teammate = false;  ///< a teammate (fresh message) saw it within the limit
-  bool lost = true;              ///< nobody knows where it is
-  Eigen::Vector2d p_W_ball = Eigen::Vector2d::Zero();  ///< [m] own estimate if known, else the freshest teammate's
+  bool lost = true;                ///< nobody knows where it is
+  Eigen::Vector2d p_W_ball =
+      Eigen::Vector2d::Zero();  ///< [m] own estimate if known, else the freshest teammate's
 };
 
 /// `known_age` [s]: the oldest sighting that still counts as knowing where the

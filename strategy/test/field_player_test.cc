@@ -191,7 +191,8 @@ TEST_F(FieldPlayerTest, GoingToBallStaysWhileItCanGo) {
   Reach(S::kGoingToBall);
   for (int i = 0; i < 30; ++i) EXPECT_EQ(Step(Sees()), S::kGoingToBall);
   EXPECT_EQ(last_.command.behaviour, HighLevelBehaviour::kGoToBallAndKick);
-  EXPECT_TRUE(last_.command.p_W_kick_target.isApprox(Eigen::Vector2d(2.7, 0)));  // the opposite goal
+  EXPECT_TRUE(
+      last_.command.p_W_kick_target.isApprox(Eigen::Vector2d(2.7, 0)));  // the opposite goal
 }
 
 TEST_F(FieldPlayerTest, GoingToBallLooksToTheObjectiveWhenItKicked) {
@@ -283,8 +284,10 @@ TEST(FieldPlayerParams, ShippedFileLoadsAndBadValuesNameFileAndKey) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("closer_margin: -1").find("field_player.yaml: closer_margin"), std::string::npos);
-  EXPECT_NE(message("angle_weight: [1]").find("field_player.yaml: angle_weight"), std::string::npos);
+  EXPECT_NE(message("closer_margin: -1").find("field_player.yaml: closer_margin"),
+            std::string::npos);
+  EXPECT_NE(message("angle_weight: [1]").find("field_player.yaml: angle_weight"),
+            std::string::npos);
   EXPECT_NE(message("look_time: 100").find("field_player.yaml: look_time"), std::string::npos);
 }
 

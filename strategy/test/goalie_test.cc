@@ -149,7 +149,8 @@ TEST_F(GoalieTest, BallReachableWithinTenCentimetresOutsideTheAreaButNotFifteen)
   EXPECT_EQ(Step(w), S::kGoingToBall);
 }
 
-TEST_F(GoalieTest, BallReachableOutOfTheAreaWhenFiftyCentimetresCloserAndWithin130CentimetresOfTheGoal) {
+TEST_F(GoalieTest,
+       BallReachableOutOfTheAreaWhenFiftyCentimetresCloserAndWithin130CentimetresOfTheGoal) {
   Reach(S::kDefendingBallSeen);
   // Ball at (-1.6, 0.3): 1.14 m from the goal, out of the area; goalie 0.95 m from it.
   WorldModel w = Sees(-1.6, 0.3);
@@ -201,6 +202,21 @@ TEST_F(GoalieTest, DefendingBallNotSeenGoesToSearchingWhenTheBallIsLost) {
   Reach(S::kDefendingBallNotSeen);
   EXPECT_EQ(Step(Quiet()), S::kSearchingBall);
   EXPECT_EQ(LastCondition(), Condition::kBallLost);
+}
+
+TEST_F(GoalieTest, DefendingStatesIgnoreKicksAndTime) {
+  Reach(S::kDefendingBallNotSeen);
+  WorldModel w = TeammateSees();
+  w.kicked = true;
+  EXPECT_EQ(Step(w), S::kDefendingBallNotSeen);
+  time_ += 100;
+  EXPECT_EQ(Step(TeammateSees()), S::kDefendingBallNotSeen);
+  ASSERT_EQ(Step(Sees(0, 0)), S::kDefendingBallSeen);
+  w = Sees(0, 0);
+  w.kicked = true;
+  EXPECT_EQ(Step(w), S::kDefendingBallSeen);
+  time_ += 100;
+  EXPECT_EQ(Step(Sees(0, 0)), S::kDefendingBallSeen);
 }
 
 // ---- going to ball ----
@@ -304,7 +320,8 @@ TEST(GoalieParams, BadValuesAreErrorsNamingFileAndKey) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message("defend_distance: -0.7").find("goalie.yaml: defend_distance"), std::string::npos);
+  EXPECT_NE(message("defend_distance: -0.7").find("goalie.yaml: defend_distance"),
+            std::string::npos);
   EXPECT_NE(message("look_time: soon").find("goalie.yaml: look_time"), std::string::npos);
   EXPECT_NE(message("defend_distance_not_seen: 0.9").find("goalie.yaml: defend_distance_not_seen"),
             std::string::npos);

@@ -37,65 +37,72 @@ Result Assign(const std::vector<TeamPlayer>& team) {
 }
 
 TEST(Roles, FirstAssignmentDefendsNearestOwnGoalAttacksNearestOpponentGoal) {
-  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kNone, 1.0, 0), P(3, R::kNone, -1.0, 0),
-                        P(4, R::kNone, 0.2, 1.0)});
-  EXPECT_EQ(r.roles, (std::vector<Role>{R::kGoalie, R::kAttacker, R::kDefender, R::kSupportingAttacker}));
+  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kNone, 1.0, 0),
+                           P(3, R::kNone, -1.0, 0), P(4, R::kNone, 0.2, 1.0)});
+  EXPECT_EQ(r.roles,
+            (std::vector<Role>{R::kGoalie, R::kAttacker, R::kDefender, R::kSupportingAttacker}));
   EXPECT_EQ(r.changes.size(), 3u);
   EXPECT_EQ(r.changes[0].rule, RoleRule::kRepair);
 }
 
 TEST(Roles, SettledRolesStayWhenNoRuleHolds) {
   const std::vector<TeamPlayer> team = {P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 1.0, 0),
-                                        P(3, R::kDefender, -1.0, 0), P(4, R::kSupportingAttacker, 0.2, 1.0)};
+                                        P(3, R::kDefender, -1.0, 0),
+                                        P(4, R::kSupportingAttacker, 0.2, 1.0)};
   const Result r = Assign(team);
   EXPECT_TRUE(r.changes.empty());
   EXPECT_EQ(r.roles[1], R::kAttacker);
 }
 
 TEST(Roles, SupporterGoingForTheBallNearestTheOpponentGoalBecomesAttacker) {
-  Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 0.5, 0), P(3, R::kDefender, -1.0, 0),
-                  P(4, R::kSupportingAttacker, 1.5, 0.5, /*going=*/true)});
-  EXPECT_EQ(r.roles, (std::vector<Role>{R::kGoalie, R::kSupportingAttacker, R::kDefender, R::kAttacker}));
+  Result r =
+      Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 0.5, 0), P(3, R::kDefender, -1.0, 0),
+              P(4, R::kSupportingAttacker, 1.5, 0.5, /*going=*/true)});
+  EXPECT_EQ(r.roles,
+            (std::vector<Role>{R::kGoalie, R::kSupportingAttacker, R::kDefender, R::kAttacker}));
   ASSERT_EQ(r.changes.size(), 2u);
   EXPECT_EQ(r.changes[0].rule, RoleRule::kSupporterGoesForBall);
   // Not going, or not the nearest: nothing.
   r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 0.5, 0), P(3, R::kDefender, -1.0, 0),
-           P(4, R::kSupportingAttacker, 1.5, 0.5, false)});
+              P(4, R::kSupportingAttacker, 1.5, 0.5, false)});
   EXPECT_TRUE(r.changes.empty());
   r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 1.5, 0), P(3, R::kDefender, -1.0, 0),
-           P(4, R::kSupportingAttacker, 0.5, 0.5, true)});
+              P(4, R::kSupportingAttacker, 0.5, 0.5, true)});
   EXPECT_TRUE(r.changes.empty());
 }
 
 TEST(Roles, SupporterNearestOwnGoalDefendsAndTheDefenderSupports) {
-  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 1.0, 0), P(3, R::kDefender, -0.5, 0),
-                        P(4, R::kSupportingAttacker, -1.5, 0.5)});
-  EXPECT_EQ(r.roles, (std::vector<Role>{R::kGoalie, R::kAttacker, R::kSupportingAttacker, R::kDefender}));
+  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 1.0, 0),
+                           P(3, R::kDefender, -0.5, 0), P(4, R::kSupportingAttacker, -1.5, 0.5)});
+  EXPECT_EQ(r.roles,
+            (std::vector<Role>{R::kGoalie, R::kAttacker, R::kSupportingAttacker, R::kDefender}));
   EXPECT_EQ(r.changes[0].rule, RoleRule::kSupporterNearestOwnGoal);
 }
 
 TEST(Roles, AnAttackerNearestOwnGoalDoesNotDefendDirectly) {
-  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, -1.8, 0), P(3, R::kDefender, -0.5, 0),
-                        P(4, R::kSupportingAttacker, 1.0, 0.5)});
+  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, -1.8, 0),
+                           P(3, R::kDefender, -0.5, 0), P(4, R::kSupportingAttacker, 1.0, 0.5)});
   EXPECT_TRUE(r.changes.empty());
 }
 
 TEST(Roles, WithTheSupportingRoleFreeADefenderNoLongerLastSupports) {
-  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, -1.8, 0), P(3, R::kDefender, -0.5, 0)});
+  const Result r =
+      Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, -1.8, 0), P(3, R::kDefender, -0.5, 0)});
   EXPECT_EQ(r.roles, (std::vector<Role>{R::kGoalie, R::kAttacker, R::kSupportingAttacker}));
   EXPECT_EQ(r.changes[0].rule, RoleRule::kDefenderNoLongerLast);
 }
 
 TEST(Roles, HysteresisNeedsALeadOfTheMargin) {
   // The supporter only 5 cm nearer the own goal than the defender: no change.
-  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 1.0, 0), P(3, R::kDefender, -1.0, 0),
-                        P(4, R::kSupportingAttacker, -1.05, 0)});
+  const Result r = Assign({P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 1.0, 0),
+                           P(3, R::kDefender, -1.0, 0), P(4, R::kSupportingAttacker, -1.05, 0)});
   EXPECT_TRUE(r.changes.empty());
 }
 
 TEST(Roles, InactivePlayersKeepTheirRolesAndTakeNoPart) {
   std::vector<TeamPlayer> team = {P(1, R::kGoalie, -2.5, 0), P(2, R::kAttacker, 1.0, 0),
-                                  P(3, R::kDefender, -0.5, 0), P(4, R::kSupportingAttacker, -1.5, 0.5)};
+                                  P(3, R::kDefender, -0.5, 0),
+                                  P(4, R::kSupportingAttacker, -1.5, 0.5)};
   team[3].active = false;  // without it, the defender is the last player
   const Result r = Assign(team);
   EXPECT_TRUE(r.changes.empty());
@@ -103,9 +110,10 @@ TEST(Roles, InactivePlayersKeepTheirRolesAndTakeNoPart) {
 }
 
 TEST(Roles, DuplicateRolesAreRepairedAndOnlyTheGoaliePlayerIsGoalie) {
-  const Result r = Assign({P(1, R::kAttacker, -2.5, 0), P(2, R::kAttacker, 1.0, 0), P(3, R::kAttacker, -1.0, 0),
-                           P(4, R::kGoalie, 0.2, 1.0)});
-  EXPECT_EQ(r.roles, (std::vector<Role>{R::kGoalie, R::kAttacker, R::kDefender, R::kSupportingAttacker}));
+  const Result r = Assign({P(1, R::kAttacker, -2.5, 0), P(2, R::kAttacker, 1.0, 0),
+                           P(3, R::kAttacker, -1.0, 0), P(4, R::kGoalie, 0.2, 1.0)});
+  EXPECT_EQ(r.roles,
+            (std::vector<Role>{R::kGoalie, R::kAttacker, R::kDefender, R::kSupportingAttacker}));
   EXPECT_EQ(r.changes[0].rule, RoleRule::kGoalieFixed);
   EXPECT_EQ(r.changes[0].player, 1);
 }
@@ -122,12 +130,12 @@ TEST(Roles, RulesHoldOverARandomisedSequenceOfTeamStates) {
   std::uniform_real_distribution<double> step(-0.15, 0.15);
   std::uniform_real_distribution<double> unit(0, 1);
   RoleAssigner assigner(RoleAssigner::Params{}, TestField());
-  std::vector<TeamPlayer> team = {P(1, R::kGoalie, -2.5, 0), P(2, R::kNone, 0, 0), P(3, R::kNone, -1, 1),
-                                  P(4, R::kNone, 1, -1)};
+  std::vector<TeamPlayer> team = {P(1, R::kGoalie, -2.5, 0), P(2, R::kNone, 0, 0),
+                                  P(3, R::kNone, -1, 1), P(4, R::kNone, 1, -1)};
   const Eigen::Vector2d own_goal(-2.7, 0);
   std::vector<Role> roles;
   std::vector<RoleChange> changes;
-  int fired[4] = {0, 0, 0, 0};
+  int fired[5] = {0, 0, 0, 0, 0};  // per RoleRule
   for (int k = 0; k < 20000; ++k) {
     // Field players wander; now and then one goes for the ball.
     for (std::size_t i = 1; i < team.size(); ++i) {
@@ -142,7 +150,8 @@ TEST(Roles, RulesHoldOverARandomisedSequenceOfTeamStates) {
     for (std::size_t i = 1; i < team.size(); ++i) {
       bool lead = true;
       for (std::size_t j = 1; j < team.size(); ++j) {
-        if (j != i && (team[i].p_W - own_goal).norm() + 0.10 > (team[j].p_W - own_goal).norm()) lead = false;
+        if (j != i && (team[i].p_W - own_goal).norm() + 0.10 > (team[j].p_W - own_goal).norm())
+          lead = false;
       }
       if (lead) nearest = static_cast<int>(i);
     }
@@ -155,7 +164,8 @@ TEST(Roles, RulesHoldOverARandomisedSequenceOfTeamStates) {
     ASSERT_EQ(goalies, 1) << "step " << k;
     std::vector<Role> field(roles.begin() + 1, roles.end());
     std::sort(field.begin(), field.end());
-    ASSERT_EQ(field, (std::vector<Role>{R::kDefender, R::kSupportingAttacker, R::kAttacker})) << "step " << k;
+    ASSERT_EQ(field, (std::vector<Role>{R::kDefender, R::kSupportingAttacker, R::kAttacker}))
+        << "step " << k;
     bool attacker_rule = false;
     for (const RoleChange& c : changes) {
       fired[static_cast<int>(c.rule)]++;
