@@ -24,8 +24,8 @@ using namespace uchile;
 // What the robot knows, for its teammates (role and strategy state come with strategy).
 void FillTeamMessage(const std::string& robot, const uchile_msgs::localization_t& belief, double time,
                      std::int32_t sequence, uchile_msgs::team_message_t* m) {
-  m->team = robot.rfind("blue", 0) == 0 ? uchile_msgs::team_message_t::TEAM_BLUE : uchile_msgs::team_message_t::TEAM_RED;
-  m->player = static_cast<std::int8_t>(robot.back() - '0');
+  m->team = static_cast<std::int8_t>(platform::TeamIndexOf(robot));
+  m->player = static_cast<std::int8_t>(platform::PlayerOf(robot));
   m->sequence = sequence;
   m->x = belief.x;
   m->y = belief.y;

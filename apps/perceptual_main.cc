@@ -234,9 +234,9 @@ int PerceptualMain(int argc, char** argv) {
   process.LogParameterOrigins();
   process.Log("colour table " + table_file.string());
 
-  const bool blue = process.options().robot.rfind("blue", 0) == 0;
-  const int team = blue ? uchile_msgs::team_message_t::TEAM_BLUE : uchile_msgs::team_message_t::TEAM_RED;
-  const int player = process.options().robot.back() - '0';
+  const int team = platform::TeamIndexOf(process.options().robot);
+  const int player = platform::PlayerOf(process.options().robot);
+  const bool blue = team == uchile_msgs::team_message_t::TEAM_BLUE;
   // Until the game controller says otherwise, blue defends the sky-blue goal (its default).
   TeamFrame frame{blue};
 

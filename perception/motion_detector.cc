@@ -49,12 +49,6 @@ MotionDetector::MotionDetector(const CameraSpec& camera, const Params& params) :
   }
   last_moved_.assign(cells, -1e9);
   moving_.assign(static_cast<std::size_t>((columns_ + 2) * (rows_ + 2)), 0);
-  cell_row_.resize(moving_.size());
-  cell_column_.resize(moving_.size());
-  for (std::size_t i = 0; i < moving_.size(); ++i) {
-    cell_row_[i] = static_cast<std::int16_t>(static_cast<int>(i) / (columns_ + 2) - 1);
-    cell_column_[i] = static_cast<std::int16_t>(static_cast<int>(i) % (columns_ + 2) - 1);
-  }
   stack_.assign(cells, 0);
   nearest_.assign(static_cast<std::size_t>(columns_), -1);
 }
@@ -200,7 +194,7 @@ void MotionDetector::Update(const YuvImage& image, const Eigen::Isometry3d& X_OC
     grid[seed] |= kVisited;
     while (top > 0) {
       const auto cell = static_cast<std::size_t>(stack_[static_cast<std::size_t>(--top)]);
-      const int r = cell_row_[cell], c = cell_column_[cell];
+      const int r = static_cast<int>(cell) / stride - 1, c = static_cast<int>(cell) % stride - 1;
       ++blob.cells;
       su += c;
       sv += r;

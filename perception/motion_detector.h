@@ -78,7 +78,6 @@ class MotionDetector {
   std::vector<std::uint8_t> background_min_, background_max_, row_min_, row_max_;
   std::vector<double> last_moved_;                    // [s] per grid cell
   std::vector<std::uint8_t> moving_;                  // per grid cell, with a border of still cells
-  std::vector<std::int16_t> cell_row_, cell_column_;  // of each cell of moving_
   std::vector<int> stack_;                            // blob search
   std::vector<int> nearest_;                          // per cell of a grid row
   Eigen::Isometry3d X_OC_last_ = Eigen::Isometry3d::Identity();

@@ -55,4 +55,7 @@ std::string CheckRobotName(std::string_view robot) {
   return "";
 }
 
+int TeamIndexOf(std::string_view robot) { return robot.starts_with("blue") ? 0 : 1; }
+int PlayerOf(std::string_view robot) { return robot.back() - '0'; }
+
 }  // namespace uchile::platform

@@ -52,5 +52,8 @@ std::string CameraBusUrl(const std::string& base_url, int robot_index);
 /// Checks a robot name: "blue" or "red" then a player number 1..4. Returns the
 /// problem, or an empty string when the name is good.
 std::string CheckRobotName(std::string_view robot);
+/// Of a checked robot name: its team as team_message_t numbers them (0 blue, 1 red) and its player 1..4.
+int TeamIndexOf(std::string_view robot);
+int PlayerOf(std::string_view robot);
 
 }  // namespace uchile::platform

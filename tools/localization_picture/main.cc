@@ -26,6 +26,8 @@
 #include "common/robot_model.h"
 #include "localization/localization.h"
 #include "perception/camera_geometry.h"
+#include "perception/vision.h"
+#include "platform/channels.h"
 #include "uchile_msgs/ground_truth_t.hpp"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
@@ -136,9 +138,8 @@ int Run(const Options& o) {
   std::mt19937_64 rng(o.seed ^ (std::hash<std::string>{}(o.robot) | 1));
   localization::Localization localization(LoadParams<localization::Localization::Params>(config, "localization", nullptr),
                                           field, &rng);
-  const double default_body_height = 0.144;  // config/defaults/vision.yaml
-  const bool blue = o.robot.rfind("blue", 0) == 0;
-  const TeamFrame team{blue};  // as in the scenarios here: blue defends the sky-blue goal
+  const double default_body_height = LoadParams<perception::Vision::Params>(config, "vision", nullptr).default_body_height;
+  const TeamFrame team{platform::TeamIndexOf(o.robot) == 0};  // as in the scenarios here: blue defends the sky-blue goal
 
   std::vector<cv::Point2d> truth, believed;
   struct Cloud {
