@@ -8,6 +8,6 @@ add_executable(perceptual perceptual_main.cc)
 target_link_libraries(perceptual PRIVATE uchile_process uchile_localization uchile_perception uchile_warnings)
 
 add_executable(engine engine_main.cc)
-target_link_libraries(engine PRIVATE uchile_process uchile_motion uchile_strategy uchile_warnings)
+target_link_libraries(engine PRIVATE uchile_process uchile_motion uchile_strategy uchile_localization uchile_warnings)
 
 set_target_properties(perceptual engine PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,44 +1,73 @@
 // The engine process: motion + strategy, one tick per 8 ms motion frame.
-// Reads the joint state, estimates the body's inclination, asks the motion
-// engine for the frame's joint references (the requests come from the motion
-// script until strategy makes them) and publishes the joint command and the
-// odometry with the inclination; several times a second it tells its
-// teammates where it and the ball are (team_message_t).
+// Reads the joint state, estimates the body's inclination, runs strategy
+// (strategy/player.h: roles, state machines, behaviours; or, in mode script,
+// the motion script), asks the motion engine for the frame's joint references
+// and publishes the joint command and the odometry with the inclination;
+// several times a second it tells its teammates where it and the ball are and
+// what it does (team_message_t).
+
+#include <cmath>
 
 #include "apps/process_setup.h"
+#include "common/field.h"
 #include "common/kinematics.h"
+#include "localization/pose2.h"
 #include "motion/inclination_estimator.h"
 #include "motion/motion_engine.h"
 #include "motion/motion_script.h"
 #include "platform/message_checks.h"
+#include "strategy/player.h"
 #include "strategy/team_talk.h"
+#include "strategy/team_view.h"
+#include "uchile_msgs/game_state_t.hpp"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
+#include "uchile_msgs/team_inbox_t.hpp"
 #include "uchile_msgs/team_message_t.hpp"
 #include "uchile_msgs/vision_percepts_t.hpp"
 
 namespace {
 
 using namespace uchile;
+using localization::Pose2;
 
-// What the robot knows, for its teammates (role and strategy state come with strategy).
-void FillTeamMessage(const std::string& robot, const uchile_msgs::localization_t& belief, double time,
-                     std::int32_t sequence, uchile_msgs::team_message_t* m) {
-  m->team = static_cast<std::int8_t>(platform::TeamIndexOf(robot));
-  m->player = static_cast<std::int8_t>(platform::PlayerOf(robot));
-  m->sequence = sequence;
-  m->x = belief.x;
-  m->y = belief.y;
-  m->theta = belief.theta;
-  m->pose_dispersion = belief.pose_dispersion;
-  m->ball_x = belief.ball_x;
-  m->ball_y = belief.ball_y;
-  for (int r = 0; r < 2; ++r) {
-    for (int c = 0; c < 2; ++c) m->ball_covariance[r][c] = belief.ball_covariance[r][c];
-  }
-  m->ball_age = belief.ball_last_seen_utime > 0 ? std::max(0.0, time - static_cast<double>(belief.ball_last_seen_utime) * 1e-6)
-                                                : 1e6;
-  m->role = uchile_msgs::team_message_t::ROLE_NONE;
+// b seen from a: a^-1 * b.
+Pose2 Relative(const Pose2& a, const Pose2& b) {
+  const double c = std::cos(a.theta), s = std::sin(a.theta), dx = b.x - a.x, dy = b.y - a.y;
+  return {c * dx + s * dy, -s * dx + c * dy, localization::WrapAngle(b.theta - a.theta)};
+}
+
+// What strategy knows, kept between ticks: the newest belief and sighting, each
+// carried to the present tick by the odometry since it arrived.
+struct Knowledge {
+  uchile_msgs::localization_t belief{};
+  Pose2 odometry_at_belief;
+  bool have_belief = false;
+  Eigen::Vector2d p_R_ball = Eigen::Vector2d::Zero();  // at the last accepted candidate
+  Pose2 odometry_at_ball;
+  double ball_R_time = -1e9;  // [s]
+  strategy::GameInfo game;
+  TeamFrame frame;
+};
+
+void FillWorld(const Knowledge& k, const Pose2& odometry, double time, strategy::WorldModel* w) {
+  w->time = time;
+  const Pose2 moved = Relative(k.odometry_at_belief, odometry);
+  const Pose2 now = localization::Compose({k.belief.x, k.belief.y, k.belief.theta}, moved);
+  w->x_W = Eigen::Vector3d(now.x, now.y, now.theta);
+  for (int i = 0; i < 3; ++i) w->pose_sigma[i] = std::sqrt(std::max(0.0, k.belief.pose_covariance[i][i]));
+  w->p_W_ball = Eigen::Vector2d(k.belief.ball_x, k.belief.ball_y);
+  w->v_W_ball = Eigen::Vector2d(k.belief.ball_vx, k.belief.ball_vy);
+  w->ball_age = k.belief.ball_last_seen_utime > 0
+                    ? std::max(0.0, time - static_cast<double>(k.belief.ball_last_seen_utime) * 1e-6)
+                    : 1e9;
+  // Vision's ball, in R as the robot has moved since.
+  const Pose2 ball_moved = Relative(k.odometry_at_ball, odometry);
+  const double c = std::cos(ball_moved.theta), s = std::sin(ball_moved.theta);
+  const Eigen::Vector2d d = k.p_R_ball - Eigen::Vector2d(ball_moved.x, ball_moved.y);
+  w->p_R_ball = Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  w->ball_R_age = time - k.ball_R_time;
+  w->ball_seen = w->ball_R_age < 0.2;
 }
 
 int EngineMain(int argc, char** argv) {
@@ -50,24 +79,37 @@ int EngineMain(int argc, char** argv) {
       "engine", /*read_camera=*/false, /*read_joint_state=*/true);
   const RobotModel& model = process.model();
   auto& runtime = process.runtime();
-  auto& percepts = process.bus().Subscribe<uchile_msgs::vision_percepts_t>(
-      process.channels().percepts, 4, platform::CheckPercepts);
-  auto& localization = process.bus().Subscribe<uchile_msgs::localization_t>(
-      process.channels().localization, 4, platform::CheckLocalization);
+  auto& bus = process.bus();
+  auto& percepts = bus.Subscribe<uchile_msgs::vision_percepts_t>(process.channels().percepts, 4, platform::CheckPercepts);
+  auto& localization = bus.Subscribe<uchile_msgs::localization_t>(process.channels().localization, 4,
+                                                                   platform::CheckLocalization);
+  auto& game_state = bus.Subscribe<uchile_msgs::game_state_t>(std::string(platform::kGameStateChannel), 8,
+                                                              platform::CheckGameState);
+  auto& team_in = bus.Subscribe<uchile_msgs::team_inbox_t>(process.channels().team_in, 8, platform::CheckTeamInbox);
 
   // Modules, in the order they run.
   motion::InclinationEstimator inclination(process.Load<motion::InclinationEstimator::Params>("inclination_estimator"));
   const RobotKinematics kinematics = RobotKinematics::Load(model);
   motion::MotionEngine motion(model, kinematics, process.Load<motion::MotionEngine::Params>("motion_engine"),
                               process.options().config_dir);
-  motion::MotionScript script(process.Load<motion::MotionScript::Params>("motion_script"));
-  strategy::TeamTalk team_talk(process.Load<strategy::TeamTalk::Params>("team_talk"));
+  const auto strategy_models = process.LoadWith(strategy::LoadPlayerModels);
+  const bool scripted = strategy_models.player.mode == strategy::Player::Mode::kScript;
+  motion::MotionScript script(scripted ? process.Load<motion::MotionScript::Params>("motion_script")
+                                       : motion::MotionScript::Params{});
   script.Bind(motion.library(), "motion_script");
+  const std::string& robot = process.options().robot;
+  const int team = platform::TeamIndexOf(robot), player_number = platform::PlayerOf(robot);
+  const FieldSpec field = FieldSpec::Load(FieldFile(process.options().models_dir));
+  strategy::Player player(strategy_models, field, strategy::KickOptions(motion.library()), player_number);
+  strategy::TeamView team_view(team, player_number);
+  strategy::TeamTalk team_talk(process.Load<strategy::TeamTalk::Params>("team_talk"));
   process.Log("gait " + motion.gait().source + ", " + std::to_string(motion.library().all().size()) +
-              " itineraries");
+              " itineraries; strategy " +
+              (scripted ? "off (motion script)"
+                        : strategy_models.player.mode == strategy::Player::Mode::kBaseline ? "baseline" : "team"));
   process.LogParameterOrigins();
 
-  // Representations, sized once: nothing in the loop allocates for them.
+  // Representations, sized once.
   JointArray<double> measured{};
   motion::InclinationEstimator::Output body{};
   motion::MotionEngine::Output references{};
@@ -80,13 +122,21 @@ int EngineMain(int argc, char** argv) {
   command.num_leds = static_cast<int8_t>(model.leds.size());
   command.led.assign(model.leds.size(), 0.0f);
   uchile_msgs::odometry_t odometry{};
-  uchile_msgs::localization_t belief{};  // what strategy will read
-  belief.ball_covariance[0][0] = belief.ball_covariance[1][1] = 1e6;  // nothing known yet
+  Knowledge known;
+  known.belief.ball_covariance[0][0] = known.belief.ball_covariance[1][1] = 1e6;  // nothing known yet
+  known.frame.turned = team == uchile_msgs::team_message_t::TEAM_BLUE;  // the game controller's default
+  strategy::WorldModel world;
+  world.player = player_number;
+  world.teammates.reserve(3);
+  strategy::Player::Output decided;
+  bool was_kicking = false;
   uchile_msgs::team_message_t team_message{};
 
   platform::SensorReadings sensors;
   while (process.robot().Read(&sensors) == platform::RobotInterface::ReadStatus::kTick) {
     const double dt = runtime.tick().period_us * 1e-6;
+    const double time = static_cast<double>(sensors.utime) * 1e-6;  // [s] simulated, from the first tick
+    const Pose2 odometry_now{references.x, references.y, references.theta};
     if (const auto* state = sensors.joint_state) {
       for (std::size_t i = 0; i < kNumJoints; ++i) measured.values[i] = state->position[i];
       motion::InclinationEstimator::Inputs in;
@@ -94,10 +144,24 @@ int EngineMain(int argc, char** argv) {
       in.dt = dt;
       inclination.Update(in, &body);
     }
-    if (runtime.Input(percepts)) {
-      // Strategy consumes percepts from its issue on.
+    if (const auto* p = runtime.Input(percepts); p && p->ball.tracked && p->ball.frames_coasted == 0) {
+      known.p_R_ball = Eigen::Vector2d(p->ball.x, p->ball.y);
+      known.odometry_at_ball = odometry_now;
+      known.ball_R_time = static_cast<double>(p->utime) * 1e-6;
     }
-    if (const auto* estimate = runtime.Input(localization)) belief = *estimate;
+    if (const auto* estimate = runtime.Input(localization)) {
+      known.belief = *estimate;
+      known.odometry_at_belief = odometry_now;
+      known.have_belief = true;
+    }
+    if (const auto* g = runtime.Input(game_state)) {
+      known.game.phase = static_cast<strategy::GameInfo::Phase>(g->phase);
+      known.game.our_kickoff = g->kickoff_team == team;
+      known.game.penalised = g->penalty[team][player_number - 1] != uchile_msgs::game_state_t::PENALTY_NONE;
+      const bool blue = team == uchile_msgs::team_message_t::TEAM_BLUE;
+      known.frame.turned = blue == (g->blue_goal_color == uchile_msgs::game_state_t::GOAL_SKYBLUE);
+    }
+    if (const auto* inbox = runtime.Input(team_in)) team_view.Receive(*inbox);
 
     if (runtime.ticks_served() % 125 == 0) {  // once a simulated second: edited gait files
       try {
@@ -106,13 +170,27 @@ int EngineMain(int argc, char** argv) {
         process.Log(std::string("gait not reloaded, the old one walks on: ") + e.what());
       }
     }
+
+    // Strategy: what to ask of motion in this frame.
+    const bool kicking = references.playing && references.playing->kind == motion::Itinerary::Kind::kKick;
+    if (!scripted) {
+      FillWorld(known, odometry_now, time, &world);
+      world.kicking = kicking;
+      world.kicked = was_kicking && !kicking;
+      team_view.Fill(time, &world.teammates);
+      strategy::GameInfo game = known.game;
+      if (!known.have_belief) game.phase = strategy::GameInfo::Phase::kInitial;  // not localized yet: wait
+      player.Update(world, game, known.frame, &decided);
+      for (const std::string& line : player.TakeTrace()) process.Log(line);
+    }
+    was_kicking = kicking;
+
     motion::MotionEngine::Inputs motion_in;
     motion_in.measured_position = sensors.joint_state ? &measured : nullptr;
     motion_in.body_roll = body.roll;
     motion_in.body_pitch = body.pitch;
     motion_in.dt = dt;
-    const double time = static_cast<double>(sensors.utime) * 1e-6;  // [s] simulated, from the first tick
-    if (motion.Update(script.At(time), motion_in, &references)) {
+    if (motion.Update(scripted ? script.At(time) : decided.request, motion_in, &references)) {
       command.utime = sensors.utime;
       for (std::size_t i = 0; i < kNumJoints; ++i) {
         command.position[i] = static_cast<float>(references.position.values[i]);
@@ -136,7 +214,8 @@ int EngineMain(int argc, char** argv) {
     runtime.Publish(process.channels().odometry, odometry);
     if (team_talk.Due(time)) {
       team_message.utime = sensors.utime;
-      FillTeamMessage(process.options().robot, belief, time, team_talk.sequence(), &team_message);
+      strategy::FillTeamMessage(team, player_number, team_talk.sequence(), time, known.belief, decided,
+                                &team_message);
       runtime.Publish(process.channels().team_out, team_message);
     }
     process.robot().EndTick();

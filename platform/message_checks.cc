@@ -117,6 +117,7 @@ std::string CheckTeamMessage(const uchile_msgs::team_message_t& m) {
     return "team is neither TEAM_BLUE nor TEAM_RED";
   }
   if (m.player < 1 || m.player > 4) return "player is not 1..4";
+  if (m.kicks < 0) return "kicks is negative";
   if (!AllFinite({m.x, m.y, m.theta, m.pose_dispersion, m.ball_x, m.ball_y, m.ball_age, m.kick_target_x,
                   m.kick_target_y})) {
     return "a value is not finite";

@@ -4,6 +4,9 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "common/config.h"
 
@@ -18,6 +21,17 @@ inline void ReadInRange(ParamReader& reader, std::string_view key, double lo, do
                       std::to_string(hi) + " " + std::string(unit) + ", got " +
                       std::to_string(*value));
   }
+}
+
+/// Reads `key` (optional) as a place [x, y] in metres.
+inline void ReadPoint(ParamReader& reader, std::string_view key, Eigen::Vector2d* p) {
+  std::vector<double> v{p->x(), p->y()};
+  reader.Read(key, &v);
+  if (v.size() != 2) {
+    throw ConfigError(reader.Where(key) + ": expected [x, y] in metres, got " + std::to_string(v.size()) +
+                      " numbers");
+  }
+  *p = {v[0], v[1]};
 }
 
 }  // namespace uchile::strategy

@@ -41,7 +41,7 @@ Eigen::Vector2d SegmentForce(const SegmentSource& source, const Eigen::Vector2d&
   const double along = 0.5 * source.weight * std::log(near / far);
   const Eigen::Vector2d to_a = source.a - x, to_b = source.b - x;
   const double subtended = std::abs(std::atan2(Cross(to_a, to_b), to_a.dot(to_b)));
-  const double across = t == 0 ? 0.0 : std::copysign(source.weight * subtended, t);
+  const double across = t == 0 ? 0.0 : source.weight * std::copysign(subtended, t);
   return along * u + across * n;
 }
 

@@ -49,6 +49,10 @@ struct WorldModel {
   Eigen::Vector2d v_W_ball = Eigen::Vector2d::Zero();    ///< [m/s]
   double ball_age = 1e9;   ///< [s] since the robot saw the ball itself
   bool ball_seen = false;  ///< the robot sees the ball in this tick
+  /// [m] the ball in R as the robot's own vision tracks it (vision_percepts_t.ball),
+  /// carried to this tick by odometry; meaningful when ball_R_age is small.
+  Eigen::Vector2d p_R_ball = Eigen::Vector2d::Zero();
+  double ball_R_age = 1e9;  ///< [s] since vision's tracker last accepted a ball candidate
   bool kicking = false;    ///< a kick of its own is under way (motion reports it)
   bool kicked = false;     ///< a kick of its own finished in this tick
   Eigen::Vector2d p_W_kick_target = Eigen::Vector2d::Zero();  ///< [m] target of that kick

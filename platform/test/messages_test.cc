@@ -264,6 +264,7 @@ team_message_t Sample<team_message_t>() {
   m.ball_age = 0.12;
   m.role = team_message_t::ROLE_SUPPORTING_ATTACKER;
   m.strategy_state = 5;
+  m.kicks = 7;
   m.kick_target_x = 2.7;
   m.kick_target_y = 0.1;
   return m;

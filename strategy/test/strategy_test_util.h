@@ -30,7 +30,7 @@ inline TeammateInfo Teammate(int player, Role role, double x, double y, double t
 
 /// The path of a shipped strategy parameter file.
 inline std::string ShippedConfig(const std::string& name) {
-  return std::string(UCHILE_SOURCE_ROOT) + "/config/strategy/" + name;
+  return std::string(UCHILE_SOURCE_ROOT) + "/config/defaults/" + name;
 }
 
 }  // namespace uchile::strategy::testing

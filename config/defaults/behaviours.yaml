@@ -1,0 +1,55 @@
+# The complex and high-level behaviours (strategy/behaviours.h), report §5.3.
+# Metres, radians, seconds, in the team's frame W; field weights are the w of
+# eq. (25) (> 0 repels, < 0 attracts), per metre for lines, per m^2 for areas.
+
+walk:                       # "Go to an Objective"
+  max_forward: 0.30         # m/s (the ERS-7 gait is stable to 0.38)
+  max_left: 0.15            # m/s
+  max_turn: 1.6             # rad/s
+  position_gain: 1.5        # 1/s: speed per metre still to go
+  turn_gain: 2.0            # 1/s: turn rate per radian still to turn
+  arrive_distance: 0.08     # m: the objective is reached ...
+  leave_distance: 0.16      # m: ... and left again beyond this (no dithering)
+  face_travel_distance: 0.7 # m: farther away the robot faces the way it goes
+  path_step: 0.05           # m: the force-focus step (§5.2)
+  path_steps: 40            # force evaluations per tick
+  lookahead: 0.25           # m along the path: where the robot heads
+
+fields:                     # Figures 14 and 15
+  border_weight: 0.04       # the four boundary lines
+  teammate_weight: 0.25     # each teammate
+  area_weight: 0.5          # the own penalty area (field players)
+  ball_weight: -0.3         # positioning: the ball
+  goal_weight: -3.0         # the goalie's objective, and any single objective
+  position_object_weight: -1.0  # the role's positioning object
+  approach_distance: 0.25       # m: going to the ball, the place this far behind it attracts (goal_weight)
+  approach_ball_weight: 0.4     # ... the ball repels (the robot does not walk through it)
+  approach_line_weight: -0.5    # ... the line behind that place, on the ball's line to the target
+  approach_block_weight: 0.8    # ... the line from the ball to the target repels (go round, not through)
+  approach_line_length: 0.6     # m from the ball
+  approach_block_length: 0.8    # m
+  approach_detour: 0.35         # m beside the ball: a robot on the target's side is drawn round ...
+  approach_detour_weight: -3.0  # ... by this point
+  defender_line_fraction: 0.45  # the defender's line: this much of the way from the own goal to the ball
+  support_behind: 0.9           # m: the supporting attacker's point behind the ball ...
+  support_side: 0.8             # m: ... on the other wing
+  attacker_line_length: 0.8     # m: the attacker's ball-goal line behind the ball
+
+kick:                       # "Go to the Ball and Kick it to an Objective"
+  near_distance: 0.35       # m: nearer, the kick is lined up on the ball as vision sees it
+  align_cone: 0.45          # rad: behind the ball (robot-ball against ball-target)
+  position_tolerance: 0.015 # m: the ball this near the kick's point ...
+  heading_tolerance: 0.12   # rad: ... and the kick this near the target's direction: kick
+  align_gain: 2.5           # 1/s
+  align_max_speed: 0.12     # m/s
+  align_timeout: 5.0        # s lining up without kicking: push the ball on instead
+  push_time: 2.0            # s of pushing, then line up again
+  push_speed: 0.25          # m/s
+  vision_ball_age: 0.4      # s: an own sighting older than this is not lined up on
+
+search:                     # "Field Search Ball", "Localization Help"
+  turn_rate: 1.2            # rad/s, Turn Continuously
+  turns: 1.0                # revolutions at each place
+  point_a: [-0.9, 0.6]      # m: the two places the search walks between
+  point_b: [0.9, -0.6]
+  lost_sigma: 0.6           # m: less sure of its position than this, the robot scans for landmarks

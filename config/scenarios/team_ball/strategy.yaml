@@ -1,0 +1,2 @@
+# Scenario "team_ball": the engine plays motion_script.yaml, no strategy.
+mode: script

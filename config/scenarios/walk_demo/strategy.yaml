@@ -1,0 +1,2 @@
+# Scenario "walk_demo": the engine plays motion_script.yaml, no strategy.
+mode: script

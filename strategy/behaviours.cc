@@ -1,0 +1,496 @@
+#include "strategy/behaviours.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "strategy/low_level.h"
+#include "strategy/params_check.h"
+
+namespace uchile::strategy {
+
+namespace {
+
+using motion::MotionRequest;
+
+double Wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+double Clamp(double v, double limit) { return std::clamp(v, -limit, limit); }
+double Heading(const Eigen::Vector2d& d) { return std::atan2(d.y(), d.x()); }
+
+Eigen::Matrix2d Rotation(double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  return (Eigen::Matrix2d() << c, -s, s, c).finished();
+}
+/// A place in W seen from R (pose x_W).
+Eigen::Vector2d ToR(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_W) {
+  return Rotation(-x_W.z()) * (p_W - x_W.head<2>());
+}
+Eigen::Vector2d ToW(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_R) {
+  return x_W.head<2>() + Rotation(x_W.z()) * p_R;
+}
+Eigen::Vector2d Unit(const Eigen::Vector2d& d, const Eigen::Vector2d& fallback) {
+  const double n = d.norm();
+  return n > 1e-9 ? Eigen::Vector2d(d / n) : fallback;
+}
+
+constexpr double kBallKnownAge = 3.0;  // [s] as the state machines' ball_known_age (decision 0009)
+
+}  // namespace
+
+std::vector<KickOption> KickOptions(const motion::ItineraryLibrary& library) {
+  std::vector<KickOption> kicks;
+  for (const motion::Itinerary& it : library.all()) {
+    if (it.kind == motion::Itinerary::Kind::kKick && it.kick) {
+      kicks.push_back({it.kick->direction, it.kick->ball_R, it.kick->distance});
+    }
+  }
+  return kicks;
+}
+
+const char* Behaviours::ActivityName(Activity activity) {
+  switch (activity) {
+    case Activity::kStanding: return "standing";
+    case Activity::kWalking: return "walking to an objective";
+    case Activity::kArrived: return "at the objective";
+    case Activity::kApproaching: return "approaching the ball";
+    case Activity::kLiningUp: return "lining the kick up";
+    case Activity::kKicking: return "kicking";
+    case Activity::kPushing: return "pushing the ball";
+    case Activity::kSearchTurning: return "turning to search";
+    case Activity::kSearchWalking: return "walking to search";
+  }
+  return "?";
+}
+
+Behaviours::Behaviours(const Params& params, const FieldSpec& field, std::vector<KickOption> kicks)
+    : params_(params), field_(field), kicks_(std::move(kicks)) {
+  path_.reserve(static_cast<std::size_t>(params_.path_steps) + 1);
+}
+
+void Behaviours::Reset() {
+  arrived_ = false;
+  stage_ = Stage::kApproach;
+  kick_ = nullptr;
+  saw_kicking_ = false;
+  search_phase_ = 0;
+  started_ = false;
+}
+
+// ---- fields ---------------------------------------------------------------
+
+void Behaviours::AddBorders(PotentialField* f) const {
+  const double x = field_.length / 2, y = field_.width / 2, w = params_.border_weight;
+  f->segments.push_back({{-x, -y}, {x, -y}, w});
+  f->segments.push_back({{-x, y}, {x, y}, w});
+  f->segments.push_back({{-x, -y}, {-x, y}, w});
+  f->segments.push_back({{x, -y}, {x, y}, w});
+}
+
+void Behaviours::AddTeammates(const WorldModel& world, PotentialField* f) const {
+  for (const TeammateInfo& t : world.teammates) {
+    if (t.message_age < 1.0) f->points.push_back({t.x_W.head<2>(), params_.teammate_weight});
+  }
+}
+
+void Behaviours::AddOwnArea(PotentialField* f) const {
+  const double x = -field_.length / 2, h = field_.penalty_area_width / 2;
+  f->rectangles.push_back({{x, -h}, {x + field_.penalty_area_depth, h}, params_.area_weight});
+}
+
+PotentialField Behaviours::ObjectiveField(const WorldModel& world, const Eigen::Vector2d& p_W_objective) const {
+  PotentialField f;
+  AddBorders(&f);
+  AddTeammates(world, &f);
+  f.points.push_back({p_W_objective, params_.goal_weight});
+  return f;
+}
+
+PotentialField Behaviours::GoalieField(const WorldModel&, const Eigen::Vector2d& p_W_objective) const {
+  // §5.3.3 "Goalie Position": a strong attractive point and the field border.
+  PotentialField f;
+  AddBorders(&f);
+  f.points.push_back({p_W_objective, params_.goal_weight});
+  return f;
+}
+
+PotentialField Behaviours::PositioningField(const WorldModel& world, Role role,
+                                            const Eigen::Vector2d& p_W_ball) const {
+  // §5.3.3 "Position in the Field" and Figure 14: away from the border, the
+  // teammates and the own area; toward the ball and the role's positioning object.
+  PotentialField f;
+  AddBorders(&f);
+  AddTeammates(world, &f);
+  AddOwnArea(&f);
+  f.points.push_back({p_W_ball, params_.ball_weight});
+  const Eigen::Vector2d own_goal(-field_.length / 2, 0), opponent_goal(field_.length / 2, 0);
+  switch (role) {
+    case Role::kDefender:  // the defensive line: between the own goal and the ball
+      f.segments.push_back(
+          {own_goal, own_goal + params_.defender_line_fraction * (p_W_ball - own_goal), params_.position_object_weight});
+      break;
+    case Role::kSupportingAttacker: {  // the player balancer: behind the ball, on the other wing
+      const double side = p_W_ball.y() >= 0 ? -1.0 : 1.0;
+      const Eigen::Vector2d p(std::max(p_W_ball.x() - params_.support_behind, -field_.length / 2 + 1.0),
+                              side * params_.support_side);
+      f.points.push_back({p, params_.position_object_weight});
+      break;
+    }
+    case Role::kAttacker: {  // ball-goal alignment: behind the ball on its line to the goal
+      const Eigen::Vector2d u = Unit(opponent_goal - p_W_ball, {1, 0});
+      f.segments.push_back({p_W_ball - 0.2 * u, p_W_ball - params_.attacker_line_length * u,
+                            params_.position_object_weight});
+      break;
+    }
+    default:
+      break;
+  }
+  return f;
+}
+
+PotentialField Behaviours::ApproachField(const WorldModel& world, const Eigen::Vector2d& p_W_ball,
+                                         const Eigen::Vector2d& p_W_target, bool avoid_area) const {
+  // Figure 15: the place behind the ball, on its line to the target, attracts,
+  // and so does the line behind the ball that aligns the approach; the line
+  // from the ball to the target and the ball itself repel (the robot goes
+  // round the ball, not through it); the border and the own area repel. A
+  // robot on the target's side of the ball is drawn round it by one more
+  // attractive point beside the ball, on the robot's side.
+  PotentialField f;
+  AddBorders(&f);
+  AddTeammates(world, &f);
+  if (avoid_area) AddOwnArea(&f);
+  const Eigen::Vector2d u = Unit(p_W_target - p_W_ball, {1, 0}), n(-u.y(), u.x());
+  const double b = params_.approach_distance;
+  f.points.push_back({p_W_ball - b * u, params_.goal_weight});
+  f.points.push_back({p_W_ball, params_.approach_ball_weight});
+  f.segments.push_back({p_W_ball - b * u, p_W_ball - params_.approach_line_length * u, params_.approach_line_weight});
+  f.segments.push_back({p_W_ball + 0.10 * u, p_W_ball + params_.approach_block_length * u,
+                        params_.approach_block_weight});
+  const Eigen::Vector2d from_ball = world.x_W.head<2>() - p_W_ball;
+  if (from_ball.dot(u) > -0.5 * b) {
+    const double side = from_ball.dot(n) >= 0 ? 1.0 : -1.0;
+    f.points.push_back({p_W_ball - b * u + side * params_.approach_detour * n, params_.approach_detour_weight});
+  }
+  return f;
+}
+
+Eigen::Vector2d Behaviours::Destination(const PotentialField& field, const Eigen::Vector2d& start) const {
+  field.Path(start, params_.path_step, params_.path_steps, &path_);
+  const std::size_t n = std::min<std::size_t>(8, path_.size());
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (std::size_t i = path_.size() - n; i < path_.size(); ++i) mean += path_[i];
+  return mean / static_cast<double>(n);
+}
+
+// ---- complex behaviours (§5.3.2) -------------------------------------------
+
+bool Behaviours::GoToObjective(const WorldModel& world, const PotentialField& field,
+                               const Eigen::Vector2d& p_W_face, MotionRequest* out) {
+  const Eigen::Vector2d start = world.x_W.head<2>();
+  const Eigen::Vector2d destination = Destination(field, start);  // fills path_
+  const double to_go = (destination - start).norm();
+  arrived_ = to_go < (arrived_ ? params_.leave_distance : params_.arrive_distance);
+  // Head for the path a lookahead on (it bends round what repels).
+  Eigen::Vector2d aim = destination;
+  if (to_go > params_.lookahead) {
+    for (const Eigen::Vector2d& p : path_) {
+      if ((p - start).norm() >= params_.lookahead) {
+        aim = p;
+        break;
+      }
+    }
+  }
+  const double face = to_go > params_.face_travel_distance ? Heading(aim - start) : Heading(p_W_face - start);
+  const double turn_error = Wrap(face - world.x_W.z());
+  const double turn = Clamp(params_.turn_gain * turn_error, params_.max_turn);
+  if (arrived_) {
+    if (std::abs(turn_error) < 0.15) {
+      low_level::StandStill(out);
+    } else {
+      low_level::Walk({0, 0, turn}, out);
+    }
+    activity_ = Activity::kArrived;
+    return true;
+  }
+  const double speed = std::min(params_.position_gain * to_go, params_.max_forward);
+  Eigen::Vector2d v_R = Rotation(-world.x_W.z()) * Unit(aim - start, {1, 0}) * speed;
+  // One scale for both axes keeps the direction.
+  const double over = std::max({1.0, v_R.x() / params_.max_forward, -v_R.x() / params_.max_forward,
+                                std::abs(v_R.y()) / params_.max_left});
+  v_R /= over;
+  if (std::abs(turn_error) > 1.0) v_R *= 0.5;  // turn first, mostly
+  low_level::Walk({v_R.x(), v_R.y(), turn}, out);
+  activity_ = Activity::kWalking;
+  return false;
+}
+
+void Behaviours::BallTracking(const WorldModel& world, MotionRequest* out) const {
+  const double r = field_.ball_radius;
+  if (world.ball_R_age < params_.vision_ball_age) {
+    low_level::LookAt({world.p_R_ball.x(), world.p_R_ball.y(), r}, out);
+    return;
+  }
+  bool known = world.ball_age < kBallKnownAge;
+  for (const TeammateInfo& t : world.teammates) known = known || TeammateBallAge(t) < kBallKnownAge;
+  if (known) {
+    const Eigen::Vector2d p_R = ToR(world.x_W, world.p_W_ball);
+    low_level::LookAt({p_R.x(), p_R.y(), r}, out);
+  } else {
+    low_level::MoveHead({0.0, 0.0, 0.0}, out);  // straight ahead until someone finds it
+  }
+}
+
+void Behaviours::LocalizationHelp(const WorldModel& world, const TeamFrame& frame, MotionRequest* out) const {
+  if (world.pose_sigma.head<2>().norm() > params_.lost_sigma) {
+    low_level::Ellipse(out);  // too lost to know where a landmark is: search for them
+    return;
+  }
+  double best = 1.4;  // [rad] a landmark farther round than this is out of the head's reach
+  Eigen::Vector3d target;
+  bool found = false;
+  for (int l = static_cast<int>(Landmark::kBeaconPinkOverYellow); l <= static_cast<int>(Landmark::kGoalSkyblue); ++l) {
+    const bool goal = l >= static_cast<int>(Landmark::kGoalYellow);
+    const Eigen::Vector2d p_W = frame.Map(LandmarkPosition(field_, static_cast<Landmark>(l)));
+    const Eigen::Vector2d p_R = ToR(world.x_W, p_W);
+    const double bearing = std::abs(Heading(p_R));
+    if (bearing < best) {
+      best = bearing;
+      const double z = goal ? field_.goal_height / 2 : field_.beacon_white_height + field_.beacon_band_height;
+      target = Eigen::Vector3d(p_R.x(), p_R.y(), z);
+      found = true;
+    }
+  }
+  if (found) {
+    low_level::LookAt(target, out);
+  } else {
+    low_level::Ellipse(out);
+  }
+}
+
+void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_target, bool avoid_area,
+                                 MotionRequest* out) {
+  const double now = world.time;
+  const bool fresh = world.ball_R_age < params_.vision_ball_age;
+  const Eigen::Vector2d ball_R = fresh ? world.p_R_ball : ToR(world.x_W, world.p_W_ball);
+  const Eigen::Vector2d ball_W = fresh ? ToW(world.x_W, world.p_R_ball) : world.p_W_ball;
+  const Eigen::Vector2d u = Unit(p_W_target - ball_W, {1, 0});
+  const double distance = ball_R.norm();
+  const Eigen::Vector2d robot_to_ball = ball_W - world.x_W.head<2>();
+  const double behind = std::acos(std::clamp(Unit(robot_to_ball, u).dot(u), -1.0, 1.0));
+  auto enter = [&](Stage s) {
+    stage_ = s;
+    stage_since_ = now;
+    saw_kicking_ = false;
+  };
+
+  switch (stage_) {
+    case Stage::kKick:
+      saw_kicking_ = saw_kicking_ || world.kicking;
+      if (world.kicked || (saw_kicking_ && !world.kicking) || now - stage_since_ > 3.0) enter(Stage::kApproach);
+      break;
+    case Stage::kPush:
+      if (now - stage_since_ > params_.push_time || distance > params_.near_distance + 0.15) enter(Stage::kApproach);
+      break;
+    case Stage::kLineUp:
+      if (distance > params_.near_distance + 0.15) {
+        enter(Stage::kApproach);
+      } else if (now - stage_since_ > params_.align_timeout) {
+        enter(Stage::kPush);
+      }
+      break;
+    case Stage::kApproach:
+      if (distance < params_.near_distance && behind < params_.align_cone) enter(Stage::kLineUp);
+      break;
+  }
+
+  switch (stage_) {
+    case Stage::kApproach: {
+      const PotentialField f = ApproachField(world, ball_W, p_W_target, avoid_area);
+      GoToObjective(world, f, ball_W, out);
+      BallTracking(world, out);
+      activity_ = Activity::kApproaching;
+      return;
+    }
+    case Stage::kKick:
+      low_level::Kick(kick_ ? kick_->direction : 0.0, out);
+      BallTracking(world, out);
+      activity_ = Activity::kKicking;
+      return;
+    case Stage::kPush: {
+      // Walk into the ball, facing the target, the ball kept in front of the chest.
+      const double turn_error = Wrap(Heading(p_W_target - world.x_W.head<2>()) - world.x_W.z());
+      low_level::Walk({params_.push_speed, Clamp(params_.align_gain * ball_R.y(), params_.align_max_speed),
+                       Clamp(params_.turn_gain * turn_error, 1.0)},
+                      out);
+      BallTracking(world, out);
+      activity_ = Activity::kPushing;
+      return;
+    }
+    case Stage::kLineUp:
+      break;
+  }
+
+  // Lining up (§5.3.1 "Kick": the best kick to bring the ball to the objective):
+  // the kick that needs the least turn, its ball point onto vision's ball.
+  const Eigen::Vector2d target_R = ToR(world.x_W, p_W_target);
+  const double wanted = Heading(target_R - ball_R);  // the way the ball must go, in R
+  const KickOption* best = kick_;
+  double best_error = best ? std::abs(Wrap(wanted - best->direction)) - 0.4 : 1e9;  // hysteresis
+  for (const KickOption& k : kicks_) {
+    const double e = std::abs(Wrap(wanted - k.direction));
+    if (e < best_error) {
+      best = &k;
+      best_error = e;
+    }
+  }
+  kick_ = best;
+  low_level::LookAt({ball_R.x(), ball_R.y(), field_.ball_radius}, out);
+  activity_ = Activity::kLiningUp;
+  if (!kick_) {  // a robot without kicks pushes
+    enter(Stage::kPush);
+    return;
+  }
+  const double heading_error = Wrap(wanted - kick_->direction);
+  const Eigen::Vector2d offset = ball_R - kick_->ball_R;
+  if (fresh && world.ball_R_age < 0.1 && offset.norm() < params_.kick_position_tolerance &&
+      std::abs(heading_error) < params_.kick_heading_tolerance) {
+    enter(Stage::kKick);
+    low_level::Kick(kick_->direction, out);
+    activity_ = Activity::kKicking;
+    return;
+  }
+  low_level::Walk({Clamp(params_.align_gain * offset.x(), params_.align_max_speed),
+                   Clamp(params_.align_gain * offset.y(), params_.align_max_speed),
+                   Clamp(params_.turn_gain * heading_error, 1.0)},
+                  out);
+}
+
+// ---- high-level behaviours (§5.3.3) ---------------------------------------
+
+void Behaviours::FieldSearchBall(const WorldModel& world, MotionRequest* out) {
+  // Turn 360 degrees here, then walk between two places, turning 360 at each.
+  if (!started_) {
+    started_ = true;
+    search_phase_ = 0;
+    search_since_ = world.time;
+  }
+  const double turn_time = params_.search_turns * 2 * std::numbers::pi / params_.search_turn_rate;
+  const bool turning = search_phase_ % 2 == 0;
+  if (turning) {
+    if (world.time - search_since_ >= turn_time) {
+      search_phase_ = search_phase_ == 2 ? 3 : 1;
+      search_since_ = world.time;
+      arrived_ = false;
+    } else {
+      low_level::TurnContinuously(params_.search_turn_rate, out);
+      activity_ = Activity::kSearchTurning;
+      return;
+    }
+  }
+  const Eigen::Vector2d place = search_phase_ == 1 ? params_.search_point_a : params_.search_point_b;
+  if (GoToObjective(world, ObjectiveField(world, place), place, out)) {
+    search_phase_ = search_phase_ == 1 ? 2 : 4;
+    search_since_ = world.time;
+    if (search_phase_ == 4) search_phase_ = 0;  // turning at b, then to a again
+  }
+  low_level::ModifiedEllipse(out);
+  activity_ = Activity::kSearchWalking;
+}
+
+void Behaviours::Run(const BehaviourCommand& command, const WorldModel& world, Role role, const TeamFrame& frame,
+                     MotionRequest* out) {
+  if (!started_ || command.behaviour != running_) {
+    Reset();
+    running_ = command.behaviour;
+    started_ = command.behaviour != HighLevelBehaviour::kFieldSearchBall;  // the search starts itself
+  }
+  out->dribble = false;
+  switch (command.behaviour) {
+    case HighLevelBehaviour::kGoToBallAndKick:
+      GoToBallAndKick(world, command.p_W_kick_target, role != Role::kGoalie, out);
+      return;  // no localization help while attempting a kick (§5.1.2)
+    case HighLevelBehaviour::kLookKickTarget: {
+      low_level::StandStill(out);
+      const Eigen::Vector2d p_R = ToR(world.x_W, command.p_W_target);
+      low_level::LookAt({p_R.x(), p_R.y(), 0.0}, out);
+      activity_ = Activity::kStanding;
+      break;
+    }
+    case HighLevelBehaviour::kPositionInField:
+      GoToObjective(world, PositioningField(world, role, command.p_W_target), command.p_W_target, out);
+      BallTracking(world, out);
+      break;
+    case HighLevelBehaviour::kGoaliePosition:
+      GoToObjective(world, GoalieField(world, command.p_W_target), world.p_W_ball, out);
+      BallTracking(world, out);
+      break;
+    case HighLevelBehaviour::kFieldSearchBall:
+      FieldSearchBall(world, out);
+      return;  // the search moves the head itself
+    case HighLevelBehaviour::kGoalieSearchBall:
+      // To the middle of the goal facing the field; there only the head moves.
+      GoToObjective(world, GoalieField(world, command.p_W_target), command.p_W_target + Eigen::Vector2d(1, 0), out);
+      low_level::ModifiedEllipse(out);
+      return;
+  }
+  if (command.localize) LocalizationHelp(world, frame, out);
+}
+
+void ReadParams(ParamReader& reader, Behaviours::Params* p) {
+  ParamReader& walk = reader.Child("walk");
+  ReadInRange(walk, "max_forward", 0.0, 1.0, "m/s", &p->max_forward);
+  ReadInRange(walk, "max_left", 0.0, 1.0, "m/s", &p->max_left);
+  ReadInRange(walk, "max_turn", 0.0, 6.0, "rad/s", &p->max_turn);
+  ReadInRange(walk, "position_gain", 0.0, 20.0, "1/s", &p->position_gain);
+  ReadInRange(walk, "turn_gain", 0.0, 20.0, "1/s", &p->turn_gain);
+  ReadInRange(walk, "arrive_distance", 0.0, 1.0, "m", &p->arrive_distance);
+  ReadInRange(walk, "leave_distance", p->arrive_distance, 2.0, "m", &p->leave_distance);
+  ReadInRange(walk, "face_travel_distance", 0.0, 10.0, "m", &p->face_travel_distance);
+  ReadInRange(walk, "path_step", 0.005, 0.5, "m", &p->path_step);
+  walk.Read("path_steps", &p->path_steps);
+  if (p->path_steps < 1 || p->path_steps > 1000) {
+    throw ConfigError(walk.Where("path_steps") + ": expected 1 .. 1000, got " + std::to_string(p->path_steps));
+  }
+  ReadInRange(walk, "lookahead", 0.0, 2.0, "m", &p->lookahead);
+
+  ParamReader& fields = reader.Child("fields");
+  ReadInRange(fields, "border_weight", 0.0, 10.0, "", &p->border_weight);
+  ReadInRange(fields, "teammate_weight", 0.0, 10.0, "", &p->teammate_weight);
+  ReadInRange(fields, "area_weight", 0.0, 10.0, "", &p->area_weight);
+  ReadInRange(fields, "ball_weight", -10.0, 0.0, "", &p->ball_weight);
+  ReadInRange(fields, "goal_weight", -100.0, 0.0, "", &p->goal_weight);
+  ReadInRange(fields, "position_object_weight", -10.0, 0.0, "", &p->position_object_weight);
+  ReadInRange(fields, "approach_ball_weight", 0.0, 10.0, "", &p->approach_ball_weight);
+  ReadInRange(fields, "approach_detour_weight", -10.0, 0.0, "", &p->approach_detour_weight);
+  ReadInRange(fields, "approach_distance", 0.1, 1.0, "m", &p->approach_distance);
+  ReadInRange(fields, "approach_detour", 0.1, 1.0, "m", &p->approach_detour);
+  ReadInRange(fields, "approach_line_weight", -10.0, 0.0, "", &p->approach_line_weight);
+  ReadInRange(fields, "approach_block_weight", 0.0, 10.0, "", &p->approach_block_weight);
+  ReadInRange(fields, "approach_line_length", 0.05, 3.0, "m", &p->approach_line_length);
+  ReadInRange(fields, "approach_block_length", 0.1, 5.0, "m", &p->approach_block_length);
+  ReadInRange(fields, "defender_line_fraction", 0.0, 1.0, "", &p->defender_line_fraction);
+  ReadInRange(fields, "support_behind", 0.0, 5.0, "m", &p->support_behind);
+  ReadInRange(fields, "support_side", 0.0, 2.0, "m", &p->support_side);
+  ReadInRange(fields, "attacker_line_length", 0.2, 3.0, "m", &p->attacker_line_length);
+
+  ParamReader& kick = reader.Child("kick");
+  ReadInRange(kick, "near_distance", 0.1, 2.0, "m", &p->near_distance);
+  ReadInRange(kick, "align_cone", 0.0, 3.2, "rad", &p->align_cone);
+  ReadInRange(kick, "position_tolerance", 0.001, 0.2, "m", &p->kick_position_tolerance);
+  ReadInRange(kick, "heading_tolerance", 0.001, 1.0, "rad", &p->kick_heading_tolerance);
+  ReadInRange(kick, "align_gain", 0.0, 20.0, "1/s", &p->align_gain);
+  ReadInRange(kick, "align_max_speed", 0.0, 1.0, "m/s", &p->align_max_speed);
+  ReadInRange(kick, "align_timeout", 0.0, 60.0, "s", &p->align_timeout);
+  ReadInRange(kick, "push_time", 0.0, 60.0, "s", &p->push_time);
+  ReadInRange(kick, "push_speed", 0.0, 1.0, "m/s", &p->push_speed);
+  ReadInRange(kick, "vision_ball_age", 0.0, 5.0, "s", &p->vision_ball_age);
+
+  ParamReader& search = reader.Child("search");
+  ReadInRange(search, "turn_rate", 0.1, 6.0, "rad/s", &p->search_turn_rate);
+  ReadInRange(search, "turns", 0.0, 10.0, "", &p->search_turns);
+  ReadPoint(search, "point_a", &p->search_point_a);
+  ReadPoint(search, "point_b", &p->search_point_b);
+  ReadInRange(search, "lost_sigma", 0.0, 10.0, "m", &p->lost_sigma);
+}
+
+}  // namespace uchile::strategy

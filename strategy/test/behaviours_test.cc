@@ -1,0 +1,107 @@
+// Behaviours (strategy/behaviours.h) on a kinematic robot: the request's walk
+// integrated as the robot's motion (the walk's calibration makes the executed
+// command the achieved velocity, docs/motion.md), so a behaviour's decision
+// tree can be followed to its end without physics. UCHILSIM's scenarios
+// (tests/integration/strategy_test.py) test them with physics and vision.
+#include "strategy/behaviours.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/config.h"
+#include "strategy/low_level.h"
+#include "strategy/test/strategy_test_util.h"
+
+namespace uchile::strategy {
+namespace {
+
+using motion::MotionRequest;
+
+FieldSpec Field() { return FieldSpec::Load(std::string(UCHILE_SOURCE_ROOT) + "/models/field/field_2005.yaml"); }
+
+Behaviours::Params ShippedParams() {
+  ParamReader reader = ParamReader::FromFile(testing::ShippedConfig("behaviours.yaml"));
+  Behaviours::Params p;
+  ReadParams(reader, &p);
+  reader.Finish();
+  return p;
+}
+
+std::vector<KickOption> Kicks() {
+  return {{0.0, {0.20, 0.0}, 1.7}, {std::numbers::pi / 2, {0.185, 0.03}, 1.85}, {-std::numbers::pi / 2, {0.185, -0.03}, 1.8}};
+}
+
+// The robot moves as its walk request says; vision sees the ball perfectly.
+struct KinematicRobot {
+  WorldModel world;
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();
+  void See() {
+    const double c = std::cos(world.x_W.z()), s = std::sin(world.x_W.z());
+    const Eigen::Vector2d d = ball - world.x_W.head<2>();
+    world.p_R_ball = {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+    world.p_W_ball = ball;
+    world.ball_R_age = 0;
+    world.ball_age = 0;
+    world.ball_seen = true;
+  }
+  void Move(const MotionRequest& r, double dt) {
+    world.time += dt;
+    if (r.body != MotionRequest::Body::kWalk && r.body != MotionRequest::Body::kTurn) return;
+    const double c = std::cos(world.x_W.z()), s = std::sin(world.x_W.z());
+    world.x_W.x() += dt * (c * r.walk.forward - s * r.walk.left);
+    world.x_W.y() += dt * (s * r.walk.forward + c * r.walk.left);
+    world.x_W.z() = std::remainder(world.x_W.z() + dt * r.walk.turn, 2 * std::numbers::pi);
+  }
+};
+
+TEST(BehavioursTest, ShippedParametersRead) {
+  const Behaviours::Params p = ShippedParams();
+  EXPECT_DOUBLE_EQ(p.max_forward, 0.30);
+  EXPECT_EQ(p.path_steps, 40);
+  EXPECT_DOUBLE_EQ(p.search_point_b.x(), 0.9);
+}
+
+// From anywhere around the ball the approach ends with the kick lined up and
+// asked for, the robot behind the ball, never having walked through it.
+TEST(BehavioursTest, GoToBallAndKickReachesAKickFromEverySide) {
+  const FieldSpec field = Field();
+  const Eigen::Vector2d target(field.length / 2, 0);
+  int kicked = 0, starts = 0;
+  for (const Eigen::Vector2d ball : {Eigen::Vector2d(0, 0), Eigen::Vector2d(1.2, 0.8), Eigen::Vector2d(-1.5, -1.2)}) {
+    for (int a = 0; a < 12; ++a) {
+      const double angle = a * std::numbers::pi / 6;
+      Behaviours behaviours(ShippedParams(), field, Kicks());
+      KinematicRobot robot;
+      robot.ball = ball;
+      robot.world.x_W = Eigen::Vector3d(ball.x() + 1.0 * std::cos(angle), ball.y() + 1.0 * std::sin(angle),
+                                        angle + 2.0);  // facing somewhere else
+      ++starts;
+      double closest = 1e9;
+      bool kick = false;
+      for (int i = 0; i < 30 * 125 && !kick; ++i) {
+        robot.See();
+        MotionRequest r;
+        behaviours.GoToBallAndKick(robot.world, target, true, &r);
+        kick = r.body == MotionRequest::Body::kKick;
+        robot.Move(r, 0.008);
+        closest = std::min(closest, (robot.world.x_W.head<2>() - ball).norm());
+      }
+      EXPECT_TRUE(kick) << "ball " << ball.transpose() << " start angle " << angle << " ended at "
+                        << robot.world.x_W.transpose() << " activity "
+                        << Behaviours::ActivityName(behaviours.activity());
+      EXPECT_GT(closest, 0.12) << "walked into the ball from angle " << angle;
+      if (!kick) continue;
+      ++kicked;
+      // The kick sends the ball at the target.
+      const double way = robot.world.x_W.z() + behaviours.kick()->direction;
+      const Eigen::Vector2d to_target = target - ball;
+      EXPECT_LT(std::abs(std::remainder(way - std::atan2(to_target.y(), to_target.x()), 2 * std::numbers::pi)), 0.15);
+    }
+  }
+  EXPECT_EQ(kicked, starts);
+}
+
+}  // namespace
+}  // namespace uchile::strategy
