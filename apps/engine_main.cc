@@ -37,6 +37,14 @@ Pose2 Relative(const Pose2& a, const Pose2& b) {
   return {c * dx + s * dy, -s * dx + c * dy, localization::WrapAngle(b.theta - a.theta)};
 }
 
+// A place seen in R when the odometry was `then`, in R now.
+Eigen::Vector2d CarryR(const Eigen::Vector2d& p_R, const Pose2& then, const Pose2& now) {
+  const Pose2 moved = Relative(then, now);
+  const double c = std::cos(moved.theta), s = std::sin(moved.theta);
+  const Eigen::Vector2d d = p_R - Eigen::Vector2d(moved.x, moved.y);
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+
 // What strategy knows, kept between ticks: the newest belief and sighting, each
 // carried to the present tick by the odometry since it arrived.
 struct Knowledge {
@@ -46,6 +54,9 @@ struct Knowledge {
   Eigen::Vector2d p_R_ball = Eigen::Vector2d::Zero();  // at the last accepted candidate
   Pose2 odometry_at_ball;
   double ball_R_time = -1e9;  // [s]
+  Eigen::Vector2d p_R_goal = Eigen::Vector2d::Zero();  // the opponent goal, when last seen
+  Pose2 odometry_at_goal;
+  double goal_time = -1e9;  // [s]
   strategy::GameInfo game;
   TeamFrame frame;
 };
@@ -61,12 +72,11 @@ void FillWorld(const Knowledge& k, const Pose2& odometry, double time, strategy:
   w->ball_age = k.belief.ball_last_seen_utime > 0
                     ? std::max(0.0, time - static_cast<double>(k.belief.ball_last_seen_utime) * 1e-6)
                     : 1e9;
-  // Vision's ball, in R as the robot has moved since.
-  const Pose2 ball_moved = Relative(k.odometry_at_ball, odometry);
-  const double c = std::cos(ball_moved.theta), s = std::sin(ball_moved.theta);
-  const Eigen::Vector2d d = k.p_R_ball - Eigen::Vector2d(ball_moved.x, ball_moved.y);
-  w->p_R_ball = Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  // What vision saw, in R as the robot has moved since.
+  w->p_R_ball = CarryR(k.p_R_ball, k.odometry_at_ball, odometry);
   w->ball_R_age = time - k.ball_R_time;
+  w->p_R_opponent_goal = CarryR(k.p_R_goal, k.odometry_at_goal, odometry);
+  w->opponent_goal_age = time - k.goal_time;
   w->ball_seen = w->ball_R_age < 0.2;
 }
 
@@ -144,10 +154,23 @@ int EngineMain(int argc, char** argv) {
       in.dt = dt;
       inclination.Update(in, &body);
     }
-    if (const auto* p = runtime.Input(percepts); p && p->ball.tracked && p->ball.frames_coasted == 0) {
-      known.p_R_ball = Eigen::Vector2d(p->ball.x, p->ball.y);
-      known.odometry_at_ball = odometry_now;
-      known.ball_R_time = static_cast<double>(p->utime) * 1e-6;
+    if (const auto* p = runtime.Input(percepts)) {
+      const double seen_at = static_cast<double>(p->utime) * 1e-6;
+      if (p->ball.tracked && p->ball.frames_coasted == 0) {
+        known.p_R_ball = Eigen::Vector2d(p->ball.x, p->ball.y);
+        known.odometry_at_ball = odometry_now;
+        known.ball_R_time = seen_at;
+      }
+      // The goal the team attacks: the yellow one when it defends the sky-blue one.
+      const int8_t opponent_goal = known.frame.turned ? uchile_msgs::object_percept_t::KIND_GOAL_YELLOW
+                                                      : uchile_msgs::object_percept_t::KIND_GOAL_SKYBLUE;
+      for (const auto& o : p->objects) {
+        if (o.kind != opponent_goal) continue;
+        const double d = std::max(0.4, static_cast<double>(o.distance));  // a goal cut by the image looks nearer
+        known.p_R_goal = d * Eigen::Vector2d(std::cos(o.azimuth), std::sin(o.azimuth));
+        known.odometry_at_goal = odometry_now;
+        known.goal_time = seen_at;
+      }
     }
     if (const auto* estimate = runtime.Input(localization)) {
       known.belief = *estimate;
@@ -176,6 +199,7 @@ int EngineMain(int argc, char** argv) {
     if (!scripted) {
       FillWorld(known, odometry_now, time, &world);
       world.kicking = kicking;
+      world.standing = references.activity == motion::MotionEngine::Activity::kWalking && !references.walk.stepping;
       world.kicked = was_kicking && !kicking;
       team_view.Fill(time, &world.teammates);
       strategy::GameInfo game = known.game;

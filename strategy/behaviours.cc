@@ -54,6 +54,8 @@ const char* Behaviours::ActivityName(Activity activity) {
     case Activity::kArrived: return "at the objective";
     case Activity::kApproaching: return "approaching the ball";
     case Activity::kLiningUp: return "lining the kick up";
+    case Activity::kSettling: return "stopping to check the kick";
+    case Activity::kAiming: return "looking at the target before the kick";
     case Activity::kKicking: return "kicking";
     case Activity::kPushing: return "pushing the ball";
     case Activity::kSearchTurning: return "turning to search";
@@ -270,13 +272,23 @@ void Behaviours::LocalizationHelp(const WorldModel& world, const TeamFrame& fram
 void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_target, bool avoid_area,
                                  MotionRequest* out) {
   const double now = world.time;
+  // Vision's ball, carried by odometry, stays better than the pose's for a
+  // while (the heading is the least sure part of the pose near the ball);
+  // only a fresh sighting is lined up on.
   const bool fresh = world.ball_R_age < params_.vision_ball_age;
-  const Eigen::Vector2d ball_R = fresh ? world.p_R_ball : ToR(world.x_W, world.p_W_ball);
-  const Eigen::Vector2d ball_W = fresh ? ToW(world.x_W, world.p_R_ball) : world.p_W_ball;
+  const bool recent = world.ball_R_age < params_.ball_memory;
+  const Eigen::Vector2d ball_R = recent ? world.p_R_ball : ToR(world.x_W, world.p_W_ball);
+  const Eigen::Vector2d ball_W = recent ? ToW(world.x_W, world.p_R_ball) : world.p_W_ball;
   const Eigen::Vector2d u = Unit(p_W_target - ball_W, {1, 0});
   const double distance = ball_R.norm();
   const Eigen::Vector2d robot_to_ball = ball_W - world.x_W.head<2>();
   const double behind = std::acos(std::clamp(Unit(robot_to_ball, u).dot(u), -1.0, 1.0));
+  // Far from the target the ball is pushed on (walked into, the robot facing
+  // the target, the ball before its chest); near it, it is kicked.
+  const double target_heading = Heading(p_W_target - ball_W);
+  const bool far = (p_W_target - ball_W).norm() > params_.shoot_distance;
+  const bool pushable = std::abs(Wrap(target_heading - world.x_W.z())) < params_.push_cone &&
+                        std::abs(ball_R.y()) < params_.push_width && ball_R.x() > 0 && ball_R.x() < 0.35;
   auto enter = [&](Stage s) {
     stage_ = s;
     stage_since_ = now;
@@ -289,12 +301,14 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
       if (world.kicked || (saw_kicking_ && !world.kicking) || now - stage_since_ > 3.0) enter(Stage::kApproach);
       break;
     case Stage::kPush:
-      if (now - stage_since_ > params_.push_time || distance > params_.near_distance + 0.15) enter(Stage::kApproach);
+      if (now - stage_since_ > params_.push_time || !pushable) enter(Stage::kApproach);
       break;
+    case Stage::kAim:
+    case Stage::kSettle:
     case Stage::kLineUp:
-      if (distance > params_.near_distance + 0.15) {
+      if (distance > params_.near_distance + 0.15 && stage_ != Stage::kAim) {
         enter(Stage::kApproach);
-      } else if (now - stage_since_ > params_.align_timeout) {
+      } else if ((far && pushable) || now - stage_since_ > params_.align_timeout) {
         enter(Stage::kPush);
       }
       break;
@@ -318,7 +332,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
       return;
     case Stage::kPush: {
       // Walk into the ball, facing the target, the ball kept in front of the chest.
-      const double turn_error = Wrap(Heading(p_W_target - world.x_W.head<2>()) - world.x_W.z());
+      const double turn_error = Wrap(target_heading - world.x_W.z());
       low_level::Walk({params_.push_speed, Clamp(params_.align_gain * ball_R.y(), params_.align_max_speed),
                        Clamp(params_.turn_gain * turn_error, 1.0)},
                       out);
@@ -327,12 +341,28 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
       return;
     }
     case Stage::kLineUp:
+    case Stage::kSettle:
+    case Stage::kAim:
       break;
   }
 
+  if (far) {  // lining up to push: facing the target, the ball before the chest
+    low_level::Walk({Clamp(params_.align_gain * (ball_R.x() - params_.push_distance), params_.align_max_speed),
+                     Clamp(params_.align_gain * ball_R.y(), params_.align_max_speed),
+                     Clamp(params_.turn_gain * Wrap(target_heading - world.x_W.z()), 1.0)},
+                    out);
+    low_level::LookAt({ball_R.x(), ball_R.y(), field_.ball_radius}, out);
+    activity_ = Activity::kLiningUp;
+    return;
+  }
   // Lining up (§5.3.1 "Kick": the best kick to bring the ball to the objective):
   // the kick that needs the least turn, its ball point onto vision's ball.
-  const Eigen::Vector2d target_R = ToR(world.x_W, p_W_target);
+  // At the opponent goal, aim where vision sees it, when it does: near the
+  // goal the pose's heading is the least sure of all (goals give azimuths only).
+  const bool at_goal = (p_W_target - Eigen::Vector2d(field_.length / 2, 0)).norm() < 1e-6;
+  const Eigen::Vector2d target_R = at_goal && world.opponent_goal_age < params_.goal_sight_age
+                                       ? world.p_R_opponent_goal
+                                       : ToR(world.x_W, p_W_target);
   const double wanted = Heading(target_R - ball_R);  // the way the ball must go, in R
   const KickOption* best = kick_;
   double best_error = best ? std::abs(Wrap(wanted - best->direction)) - 0.4 : 1e9;  // hysteresis
@@ -352,11 +382,56 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   }
   const double heading_error = Wrap(wanted - kick_->direction);
   const Eigen::Vector2d offset = ball_R - kick_->ball_R;
-  if (fresh && world.ball_R_age < 0.1 && offset.norm() < params_.kick_position_tolerance &&
-      std::abs(heading_error) < params_.kick_heading_tolerance) {
-    enter(Stage::kKick);
-    low_level::Kick(kick_->direction, out);
-    activity_ = Activity::kKicking;
+  // A kick at the goal may go anywhere into its mouth (less a margin).
+  const double to_target = (target_R - ball_R).norm();
+  const double tolerance =
+      at_goal ? std::max(params_.kick_heading_tolerance,
+                         std::atan2(std::max(0.0, field_.goal_width / 2 - params_.goal_margin), to_target))
+              : params_.kick_heading_tolerance;
+  const bool aimed = std::abs(heading_error) < tolerance;
+  if (stage_ == Stage::kAim) {
+    // Standing, the ball checked: a last look at the target (vision's goal
+    // beats the pose's heading), then kick, or turn again.
+    if (now - stage_since_ < params_.aim_time) {
+      low_level::StandStill(out);
+      low_level::LookAt({target_R.x(), target_R.y(), at_goal ? field_.goal_height / 2 : 0.0}, out);
+      activity_ = Activity::kAiming;
+      return;
+    }
+    if (std::abs(Wrap(Heading(target_R - kick_ball_R_) - kick_->direction)) < tolerance) {
+      enter(Stage::kKick);
+      low_level::Kick(kick_->direction, out);
+      activity_ = Activity::kKicking;
+      return;
+    }
+    enter(Stage::kLineUp);
+    low_level::StandStill(out);
+    return;
+  }
+  if (stage_ == Stage::kSettle) {
+    // Stopping moves the robot a little: go on only if the ball is still on
+    // the kick's point once the body stands and vision has seen it again.
+    const bool checked = world.standing && now - stage_since_ >= params_.settle_time && world.ball_R_age < 0.1;
+    if (checked && offset.norm() < params_.kick_position_tolerance) {
+      kick_ball_R_ = ball_R;
+      enter(Stage::kAim);
+      low_level::StandStill(out);
+      activity_ = Activity::kAiming;
+      return;
+    }
+    if (checked || now - stage_since_ > 2.0) {
+      kick_ball_R_ = ball_R;  // where the check found it
+      enter(Stage::kLineUp);
+    } else {
+      low_level::StandStill(out);
+      activity_ = Activity::kSettling;
+      return;
+    }
+  }
+  if (fresh && aimed && offset.norm() < params_.line_up_tolerance) {
+    enter(Stage::kSettle);
+    low_level::StandStill(out);
+    activity_ = Activity::kSettling;
     return;
   }
   low_level::Walk({Clamp(params_.align_gain * offset.x(), params_.align_max_speed),
@@ -477,13 +552,23 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "near_distance", 0.1, 2.0, "m", &p->near_distance);
   ReadInRange(kick, "align_cone", 0.0, 3.2, "rad", &p->align_cone);
   ReadInRange(kick, "position_tolerance", 0.001, 0.2, "m", &p->kick_position_tolerance);
+  ReadInRange(kick, "line_up_tolerance", 0.001, 0.2, "m", &p->line_up_tolerance);
   ReadInRange(kick, "heading_tolerance", 0.001, 1.0, "rad", &p->kick_heading_tolerance);
+  ReadInRange(kick, "settle_time", 0.0, 5.0, "s", &p->settle_time);
+  ReadInRange(kick, "aim_time", 0.0, 5.0, "s", &p->aim_time);
+  ReadInRange(kick, "goal_margin", 0.0, 1.0, "m", &p->goal_margin);
   ReadInRange(kick, "align_gain", 0.0, 20.0, "1/s", &p->align_gain);
   ReadInRange(kick, "align_max_speed", 0.0, 1.0, "m/s", &p->align_max_speed);
   ReadInRange(kick, "align_timeout", 0.0, 60.0, "s", &p->align_timeout);
   ReadInRange(kick, "push_time", 0.0, 60.0, "s", &p->push_time);
   ReadInRange(kick, "push_speed", 0.0, 1.0, "m/s", &p->push_speed);
+  ReadInRange(kick, "shoot_distance", 0.0, 10.0, "m", &p->shoot_distance);
+  ReadInRange(kick, "push_cone", 0.0, 3.2, "rad", &p->push_cone);
+  ReadInRange(kick, "push_width", 0.0, 0.5, "m", &p->push_width);
+  ReadInRange(kick, "push_distance", 0.0, 0.5, "m", &p->push_distance);
   ReadInRange(kick, "vision_ball_age", 0.0, 5.0, "s", &p->vision_ball_age);
+  ReadInRange(kick, "goal_sight_age", 0.0, 10.0, "s", &p->goal_sight_age);
+  ReadInRange(kick, "ball_memory", p->vision_ball_age, 10.0, "s", &p->ball_memory);
 
   ParamReader& search = reader.Child("search");
   ReadInRange(search, "turn_rate", 0.1, 6.0, "rad/s", &p->search_turn_rate);

@@ -83,14 +83,24 @@ class Behaviours {
     // Going to the ball and kicking.
     double near_distance = 0.35;    ///< [m] closer, the kick is lined up on vision's ball
     double align_cone = 0.45;       ///< [rad] behind the ball: robot-ball against ball-target
-    double kick_position_tolerance = 0.015;  ///< [m] ball from the kick's point
+    double kick_position_tolerance = 0.018;  ///< [m] ball from the kick's point, standing
+    double line_up_tolerance = 0.008;        ///< [m] ... walking: stop and check
     double kick_heading_tolerance = 0.12;    ///< [rad]
+    double settle_time = 0.3;       ///< [s] standing before the last check (vision catches up)
+    double aim_time = 0.6;          ///< [s] then looking at the target before kicking
+    double goal_margin = 0.15;      ///< [m] a kick at the goal may aim anywhere in its mouth but this near a post
     double align_gain = 2.5;        ///< [1/s] speed per metre of ball offset
     double align_max_speed = 0.12;  ///< [m/s]
+    double shoot_distance = 1.3;    ///< [m] the ball farther from the target than this is pushed on, nearer kicked
+    double push_cone = 0.35;        ///< [rad] pushing: the robot faces the ball's way to the target this well
+    double push_width = 0.05;       ///< [m] ... and has the ball this near its middle
+    double push_distance = 0.20;    ///< [m] lining up to push: the ball this far ahead
     double align_timeout = 5.0;     ///< [s] lining up longer than this: push the ball on instead
-    double push_time = 2.0;         ///< [s] of pushing before lining up again
+    double push_time = 4.0;         ///< [s] of pushing before lining up again
     double push_speed = 0.25;       ///< [m/s]
     double vision_ball_age = 0.4;   ///< [s] older own sightings are not lined up on
+    double ball_memory = 2.0;       ///< [s] an own sighting this recent, carried by odometry, beats the pose's
+    double goal_sight_age = 2.0;    ///< [s] a sighting of the opponent goal this recent aims kicks at it
 
     // Searching and looking.
     double search_turn_rate = 1.2;  ///< [rad/s] Turn Continuously
@@ -107,6 +117,8 @@ class Behaviours {
     kArrived,     ///< GoToObjective at the objective
     kApproaching, ///< GoToBallAndKick: along the field to behind the ball
     kLiningUp,    ///< ... on vision's ball
+    kSettling,    ///< ... stopped, checking the ball once more before the kick
+    kAiming,      ///< ... and looking at the target
     kKicking,
     kPushing,
     kSearchTurning,
@@ -149,6 +161,8 @@ class Behaviours {
   const Params& params() const { return params_; }
   /// The kick last lined up (or null).
   const KickOption* kick() const { return kick_; }
+  /// [m] in R: where vision saw the ball when the last kick was asked for.
+  const Eigen::Vector2d& kick_ball_R() const { return kick_ball_R_; }
 
  private:
   void AddBorders(PotentialField* field) const;
@@ -157,7 +171,7 @@ class Behaviours {
   void FieldSearchBall(const WorldModel& world, motion::MotionRequest* out);
   void Reset();
 
-  enum class Stage : std::int8_t { kApproach, kLineUp, kKick, kPush };
+  enum class Stage : std::int8_t { kApproach, kLineUp, kSettle, kAim, kKick, kPush };
 
   Params params_;
   FieldSpec field_;
@@ -170,6 +184,7 @@ class Behaviours {
   Stage stage_ = Stage::kApproach;
   double stage_since_ = 0;
   const KickOption* kick_ = nullptr;
+  Eigen::Vector2d kick_ball_R_ = Eigen::Vector2d::Zero();
   bool saw_kicking_ = false;
   // Searching: 0 turning here, 1 walking to a, 2 turning at a, 3 walking to b, 4 turning at b (then 1).
   int search_phase_ = 0;

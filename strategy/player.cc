@@ -166,8 +166,23 @@ void Player::Update(WorldModel world, const GameInfo& game, const TeamFrame& fra
       break;
   }
   if (behaviours_.activity() != activity_) {
+    const Behaviours::Activity previous = activity_;
     activity_ = behaviours_.activity();
-    trace_.push_back(Stamp(world.time) + "behaviour: " + Behaviours::ActivityName(activity_));
+    std::string line = Stamp(world.time) + "behaviour: " + Behaviours::ActivityName(activity_);
+    if (activity_ == Behaviours::Activity::kLiningUp && previous == Behaviours::Activity::kSettling) {
+      char detail[64];
+      std::snprintf(detail, sizeof detail, " again (the ball at %+.3f %+.3f m in R after stopping)",
+                    behaviours_.kick_ball_R().x(), behaviours_.kick_ball_R().y());
+      line += detail;
+    }
+    if (activity_ == Behaviours::Activity::kKicking && behaviours_.kick()) {
+      char detail[96];
+      std::snprintf(detail, sizeof detail, " (kick at %+.0f deg, ball at %+.3f %+.3f m in R, the kick's point %+.3f %+.3f)",
+                    behaviours_.kick()->direction * 57.29577951308232, behaviours_.kick_ball_R().x(),
+                    behaviours_.kick_ball_R().y(), behaviours_.kick()->ball_R.x(), behaviours_.kick()->ball_R.y());
+      line += detail;
+    }
+    trace_.push_back(line);
   }
   out->role = role_;
   out->kicks = kicks_;

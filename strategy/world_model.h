@@ -53,6 +53,11 @@ struct WorldModel {
   /// carried to this tick by odometry; meaningful when ball_R_age is small.
   Eigen::Vector2d p_R_ball = Eigen::Vector2d::Zero();
   double ball_R_age = 1e9;  ///< [s] since vision's tracker last accepted a ball candidate
+  /// [m] the opponent goal's mouth centre in R as vision last saw it, carried
+  /// to this tick by odometry: near the goal it is a better aim than the pose.
+  Eigen::Vector2d p_R_opponent_goal = Eigen::Vector2d::Zero();
+  double opponent_goal_age = 1e9;  ///< [s] since vision saw the opponent goal
+  bool standing = false;   ///< the body is still: the walk stands, no stride or itinerary under way
   bool kicking = false;    ///< a kick of its own is under way (motion reports it)
   bool kicked = false;     ///< a kick of its own finished in this tick
   Eigen::Vector2d p_W_kick_target = Eigen::Vector2d::Zero();  ///< [m] target of that kick

@@ -38,14 +38,24 @@ fields:                     # Figures 14 and 15
 kick:                       # "Go to the Ball and Kick it to an Objective"
   near_distance: 0.35       # m: nearer, the kick is lined up on the ball as vision sees it
   align_cone: 0.45          # rad: behind the ball (robot-ball against ball-target)
-  position_tolerance: 0.015 # m: the ball this near the kick's point ...
-  heading_tolerance: 0.12   # rad: ... and the kick this near the target's direction: kick
+  line_up_tolerance: 0.008  # m: walking, the ball this near the kick's point and ...
+  heading_tolerance: 0.12   # rad: ... the kick this near the target's direction (wider at a near goal): stop and check
+  settle_time: 0.3          # s standing still (stopping moves the robot), then ...
+  position_tolerance: 0.018 # m: ... go on if the ball is still this near the kick's point:
+  goal_margin: 0.15         # m: at the goal the kick may aim anywhere in its mouth but this near a post
+  aim_time: 0.6             # s looking at the target (the opponent goal as vision sees it), then kick if aimed
   align_gain: 2.5           # 1/s
   align_max_speed: 0.12     # m/s
+  shoot_distance: 10.0      # m: a ball farther from the target is pushed on (walked into), nearer it is kicked
+  push_cone: 0.35           # rad: pushing, the robot faces the ball's way to the target this well ...
+  push_width: 0.05          # m: ... with the ball this near the middle of its chest
+  push_distance: 0.20       # m: lining up to push, the ball this far ahead
   align_timeout: 5.0        # s lining up without kicking: push the ball on instead
-  push_time: 2.0            # s of pushing, then line up again
+  push_time: 4.0            # s of pushing at most, then line up again
   push_speed: 0.25          # m/s
   vision_ball_age: 0.4      # s: an own sighting older than this is not lined up on
+  ball_memory: 2.0          # s: an own sighting this recent (carried by odometry) beats the pose's ball
+  goal_sight_age: 2.0       # s: kicks at the opponent goal aim where vision saw it this recently
 
 search:                     # "Field Search Ball", "Localization Help"
   turn_rate: 1.2            # rad/s, Turn Continuously

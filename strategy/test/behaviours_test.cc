@@ -48,6 +48,7 @@ struct KinematicRobot {
   }
   void Move(const MotionRequest& r, double dt) {
     world.time += dt;
+    world.standing = r.body == MotionRequest::Body::kStand;
     if (r.body != MotionRequest::Body::kWalk && r.body != MotionRequest::Body::kTurn) return;
     const double c = std::cos(world.x_W.z()), s = std::sin(world.x_W.z());
     world.x_W.x() += dt * (c * r.walk.forward - s * r.walk.left);
@@ -63,44 +64,57 @@ TEST(BehavioursTest, ShippedParametersRead) {
   EXPECT_DOUBLE_EQ(p.search_point_b.x(), 0.9);
 }
 
-// From anywhere around the ball the approach ends with the kick lined up and
-// asked for, the robot behind the ball, never having walked through it.
-TEST(BehavioursTest, GoToBallAndKickReachesAKickFromEverySide) {
+// From anywhere around the ball the approach ends behind it, never having
+// walked through it: far from the target pushing it on, facing the target;
+// near the target with the kick lined up and asked for, aimed at the target.
+TEST(BehavioursTest, GoToBallAndKickReachesTheBallFromEverySide) {
   const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
   const Eigen::Vector2d target(field.length / 2, 0);
-  int kicked = 0, starts = 0;
-  for (const Eigen::Vector2d ball : {Eigen::Vector2d(0, 0), Eigen::Vector2d(1.2, 0.8), Eigen::Vector2d(-1.5, -1.2)}) {
+  int reached = 0, starts = 0;
+  for (const Eigen::Vector2d& ball : {Eigen::Vector2d(0, 0), Eigen::Vector2d(-1.5, -1.2), Eigen::Vector2d(1.6, 0.5),
+                                      Eigen::Vector2d(2.0, -0.6)}) {
+    const bool far = (target - ball).norm() > params.shoot_distance;
     for (int a = 0; a < 12; ++a) {
       const double angle = a * std::numbers::pi / 6;
-      Behaviours behaviours(ShippedParams(), field, Kicks());
+      Behaviours behaviours(params, field, Kicks());
       KinematicRobot robot;
       robot.ball = ball;
       robot.world.x_W = Eigen::Vector3d(ball.x() + 1.0 * std::cos(angle), ball.y() + 1.0 * std::sin(angle),
                                         angle + 2.0);  // facing somewhere else
       ++starts;
       double closest = 1e9;
-      bool kick = false;
-      for (int i = 0; i < 30 * 125 && !kick; ++i) {
+      bool done = false;
+      MotionRequest r;
+      for (int i = 0; i < 30 * 125 && !done; ++i) {
         robot.See();
-        MotionRequest r;
         behaviours.GoToBallAndKick(robot.world, target, true, &r);
-        kick = r.body == MotionRequest::Body::kKick;
+        done = r.body == MotionRequest::Body::kKick || behaviours.activity() == Behaviours::Activity::kPushing;
         robot.Move(r, 0.008);
         closest = std::min(closest, (robot.world.x_W.head<2>() - ball).norm());
       }
-      EXPECT_TRUE(kick) << "ball " << ball.transpose() << " start angle " << angle << " ended at "
-                        << robot.world.x_W.transpose() << " activity "
+      const std::string where = "ball " + std::to_string(ball.x()) + ", " + std::to_string(ball.y()) +
+                                ", start angle " + std::to_string(angle);
+      ASSERT_TRUE(done) << where << ": ended at " << robot.world.x_W.transpose() << ", "
                         << Behaviours::ActivityName(behaviours.activity());
-      EXPECT_GT(closest, 0.12) << "walked into the ball from angle " << angle;
-      if (!kick) continue;
-      ++kicked;
-      // The kick sends the ball at the target.
-      const double way = robot.world.x_W.z() + behaviours.kick()->direction;
+      EXPECT_GT(closest, 0.12) << where << ": walked into the ball";
+      ++reached;
       const Eigen::Vector2d to_target = target - ball;
-      EXPECT_LT(std::abs(std::remainder(way - std::atan2(to_target.y(), to_target.x()), 2 * std::numbers::pi)), 0.15);
+      const double target_heading = std::atan2(to_target.y(), to_target.x());
+      if (far) {
+        EXPECT_EQ(behaviours.activity(), Behaviours::Activity::kPushing) << where;
+        EXPECT_LT(std::abs(std::remainder(robot.world.x_W.z() - target_heading, 2 * std::numbers::pi)),
+                  params.push_cone)
+            << where;
+      } else {
+        ASSERT_EQ(r.body, MotionRequest::Body::kKick) << where;
+        const double way = robot.world.x_W.z() + behaviours.kick()->direction;
+        EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), 0.15) << where;
+        EXPECT_LT((robot.world.p_R_ball - behaviours.kick()->ball_R).norm(), params.kick_position_tolerance) << where;
+      }
     }
   }
-  EXPECT_EQ(kicked, starts);
+  EXPECT_EQ(reached, starts);
 }
 
 }  // namespace
