@@ -7,7 +7,13 @@ namespace uchile {
 
 ConfigPath::ConfigPath(std::filesystem::path root, std::string_view robot,
                        std::string_view scenario) {
-  if (!robot.empty() && !scenario.empty()) folders_.push_back(root / "scenarios" / scenario / "robots" / robot);
+  if (!robot.empty() && !scenario.empty()) {
+    folders_.push_back(root / "scenarios" / scenario / "robots" / robot);
+    // One team's settings in a scenario (e.g. the baseline opponent): blue1..4, red1..4.
+    for (const std::string_view team : {"blue", "red"}) {
+      if (robot.starts_with(team)) folders_.push_back(root / "scenarios" / scenario / "teams" / std::string(team));
+    }
+  }
   if (!robot.empty()) folders_.push_back(root / "robots" / robot);
   if (!scenario.empty()) folders_.push_back(root / "scenarios" / scenario);
   folders_.push_back(root / "defaults");

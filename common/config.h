@@ -35,7 +35,8 @@ class ConfigError : public std::runtime_error {
 };
 
 /// The folders searched for module parameter files, most specific first:
-/// scenarios/<scenario>/robots/<robot>/, robots/<robot>/, scenarios/<scenario>/, defaults/.
+/// scenarios/<scenario>/robots/<robot>/, scenarios/<scenario>/teams/<blue|red>/, robots/<robot>/,
+/// scenarios/<scenario>/, defaults/.
 class ConfigPath {
  public:
   /// `root` is the config/ folder; an empty `robot` or `scenario` skips that layer.

@@ -79,13 +79,22 @@ class ConfigFolder : public ::testing::Test {
 
 // ------------------------------------------------------------------ ConfigPath
 
-TEST_F(ConfigFolder, PathSearchesTheScenariosRobotThenRobotThenScenarioThenDefaults) {
+TEST_F(ConfigFolder, PathSearchesTheScenariosRobotThenTeamThenRobotThenScenarioThenDefaults) {
   const ConfigPath path = Path();
-  ASSERT_EQ(path.folders().size(), 4u);
+  ASSERT_EQ(path.folders().size(), 5u);
   EXPECT_EQ(path.folders()[0], root_ / "scenarios" / "penalty" / "robots" / "blue1");
-  EXPECT_EQ(path.folders()[1], root_ / "robots" / "blue1");
-  EXPECT_EQ(path.folders()[2], root_ / "scenarios" / "penalty");
-  EXPECT_EQ(path.folders()[3], root_ / "defaults");
+  EXPECT_EQ(path.folders()[1], root_ / "scenarios" / "penalty" / "teams" / "blue");
+  EXPECT_EQ(path.folders()[2], root_ / "robots" / "blue1");
+  EXPECT_EQ(path.folders()[3], root_ / "scenarios" / "penalty");
+  EXPECT_EQ(path.folders()[4], root_ / "defaults");
+  EXPECT_EQ(ConfigPath(root_, "red3", "penalty").folders()[1], root_ / "scenarios" / "penalty" / "teams" / "red");
+}
+
+TEST_F(ConfigFolder, FindPrefersTheTeamFileOverTheScenarioFile) {
+  WriteFile(root_ / "scenarios" / "penalty" / "teams" / "blue" / "strategy.yaml", "mode: baseline\n");
+  WriteFile(Scenario("strategy"), "mode: team\n");
+  EXPECT_EQ(Path().Find("strategy"), root_ / "scenarios" / "penalty" / "teams" / "blue" / "strategy.yaml");
+  EXPECT_EQ(ConfigPath(root_, "red1", "penalty").Find("strategy"), Scenario("strategy"));
 }
 
 TEST_F(ConfigFolder, PathSkipsEmptyRobotAndScenarioLayers) {
