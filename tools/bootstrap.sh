@@ -18,6 +18,9 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   # running and testing: netns runner (unshare, ip), integration tests (python3), pgrep
   util-linux iproute2 python3 procps
+  # the colour trainer's interactive-mode test: a real X display (Xvfb), synthetic mouse
+  # events against the window (xdotool), its screenshot (x11-apps: xwd)
+  xvfb xdotool x11-apps
 )
 
 case "${1:-}" in

@@ -1,6 +1,6 @@
 # Rendered UCHILSIM frames with ground truth for vision: the colour-table
 # generator, the vision scoring test, the vision benchmark and picture.
-add_library(uchile_vision_frames vision_scene.cc)
+add_library(uchile_vision_frames vision_scene.cc vision_scoring.cc)
 target_include_directories(uchile_vision_frames PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uchile_vision_frames
   PUBLIC uchile_perception uchile_sim_render uchile_sim_field uchile_sim_model uchile_common
