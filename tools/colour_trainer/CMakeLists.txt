@@ -14,3 +14,22 @@ add_executable(colour-trainer main.cc)
 target_compile_definitions(colour-trainer PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
 target_link_libraries(colour-trainer PRIVATE uchile_colour_trainer uchile_warnings)
 set_target_properties(colour-trainer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+uchile_add_test(colour_trainer_unit_test
+  SOURCES test/table_trainer_test.cc test/frame_io_test.cc test/paint_session_test.cc
+  LABELS tools unit
+  LIBS uchile_colour_trainer)
+
+# Trained on 20 UCHILSIM frames, scored on 100 others (issue 8's figures).
+uchile_add_test(colour_trainer_sim_test
+  SOURCES test/colour_trainer_sim_test.cc ../../uchilsim/render/test/lsan_suppressions.cc
+  LABELS tools vision integration
+  LIBS uchile_colour_trainer
+  TIMEOUT 300)
+
+# The shipped colour table is exactly what the trainer makes with the options
+# recorded in its header (the former colour-table-generator's method).
+add_test(NAME colour_trainer.shipped_table_matches_the_trainer
+         COMMAND sh -c "$<TARGET_FILE:colour-trainer> train --sim-train 1000 --sim-seed 2005 --min-votes 2 --median off --dilation 1 --dilation-passes 2 --dilate-background --erosion off --out ${CMAKE_BINARY_DIR}/colour_table_check.txt >/dev/null && ${CMAKE_COMMAND} -E compare_files ${CMAKE_BINARY_DIR}/colour_table_check.txt ${UCHILE_SOURCE_ROOT}/config/vision/colour_table_uchilsim.txt")
+set_tests_properties(colour_trainer.shipped_table_matches_the_trainer PROPERTIES
+  LABELS "vision;tools;regression" TIMEOUT 120)

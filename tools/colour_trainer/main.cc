@@ -208,7 +208,7 @@ LabelledFrame FromScene(const tools::VisionSceneFrame& s, const std::string& nam
 void SaveTable(const perception::ColourTable& table, const Common& c, const std::string& what) {
   if (c.out.empty()) throw ConfigError("option --out: the table file is required");
   table.Save(c.out, {"Colour table trained by colour-trainer (docs/colour-trainer.md) from " + what + ".",
-                     "Command: colour-trainer" + c.command_line,
+                     "Command (outputs left out): colour-trainer" + c.command_line,
                      "Format: perception/colour_table.h, docs/vision.md."});
 }
 
@@ -419,7 +419,17 @@ int Run(int argc, char** argv) {
   }
   const std::string command = args.Next();
   Common common;
-  for (const std::string& w : args.words) common.command_line += " " + w;
+  // The table's comment: the command without where its outputs go, so that
+  // the same training gives the same file wherever it is written.
+  common.command_line = " " + command;
+  for (std::size_t i = 1; i < args.words.size(); ++i) {
+    const std::string& w = args.words[i];
+    if ((w == "--out" || w == "--report" || w == "--save-labels") && i + 1 < args.words.size()) {
+      ++i;
+      continue;
+    }
+    common.command_line += " " + w;
+  }
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << kUsage;
     return 0;
