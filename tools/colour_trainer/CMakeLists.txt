@@ -33,3 +33,11 @@ add_test(NAME colour_trainer.shipped_table_matches_the_trainer
          COMMAND sh -c "$<TARGET_FILE:colour-trainer> train --sim-train 1000 --sim-seed 2005 --min-votes 2 --median off --dilation 1 --dilation-passes 2 --dilate-background --erosion off --out ${CMAKE_BINARY_DIR}/colour_table_check.txt >/dev/null && ${CMAKE_COMMAND} -E compare_files ${CMAKE_BINARY_DIR}/colour_table_check.txt ${UCHILE_SOURCE_ROOT}/config/vision/colour_table_uchilsim.txt")
 set_tests_properties(colour_trainer.shipped_table_matches_the_trainer PROPERTIES
   LABELS "vision;tools;regression" TIMEOUT 120)
+
+# The interactive mode in a real X window (Xvfb), painted with xdotool's mouse events.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME colour_trainer.paint_window
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/paint_window_test.py)
+set_tests_properties(colour_trainer.paint_window PROPERTIES
+  LABELS "tools;integration" TIMEOUT 120
+  ENVIRONMENT "UCHILE_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")

@@ -55,7 +55,9 @@ cv::Mat Draw(const State& s) {
   const PaintSession& session = *s.session;
   const LabelledFrame& f = session.frame();
   const int scale = s.options->scale, w = f.image.width, h = f.image.height;
-  cv::Mat canvas(h * scale + kStatusHeight, 2 * w * scale + kGap, CV_8UC3, cv::Scalar(40, 40, 40));
+  // At least as wide as the status lines.
+  cv::Mat canvas(h * scale + kStatusHeight, std::max(2 * w * scale + kGap, 760), CV_8UC3,
+                 cv::Scalar(40, 40, 40));
   const sim::RgbImage rgb = YuvToRgb(f.image);
   const std::vector<std::uint8_t> segmented = Segment(session.table(), f.image);
   cv::Mat left(h, w, CV_8UC3), right(h, w, CV_8UC3);
@@ -103,7 +105,8 @@ bool RunPaintWindow(PaintSession* session, const PaintWindowOptions& options) {
   }
   State state{session, &options};
   try {
-    cv::namedWindow(options.title, cv::WINDOW_AUTOSIZE);
+    // GUI_NORMAL: no toolbar (Qt backend), so the image starts at the window's top left.
+    cv::namedWindow(options.title, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
   } catch (const cv::Exception& e) {
     throw ConfigError(std::string("paint: cannot open a window: ") + e.what());
   }
