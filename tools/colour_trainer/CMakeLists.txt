@@ -41,3 +41,10 @@ add_test(NAME colour_trainer.paint_window
 set_tests_properties(colour_trainer.paint_window PROPERTIES
   LABELS "tools;integration" TIMEOUT 120
   ENVIRONMENT "UCHILE_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")
+
+# The command line: --help, the errors that name the file (exit 2), the file path end to end.
+add_test(NAME colour_trainer.cli
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/cli_test.py)
+set_tests_properties(colour_trainer.cli PROPERTIES
+  LABELS "tools;integration" TIMEOUT 120
+  ENVIRONMENT "UCHILE_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")

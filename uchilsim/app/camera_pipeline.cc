@@ -116,10 +116,16 @@ void CameraPipeline::Render() {
     if (!robot.exposes) continue;
     renderer_->SetVisible(robot_bodies_[i], false);  // a robot does not see its own head from inside
     renderer_->RenderCamera(robot.X_FL[setup_.camera_link], setup_.camera, &rgb_);
-    renderer_->SetVisible(robot_bodies_[i], true);
-    if (setup_.dump_every > 0 && robot.frame.frame_index % setup_.dump_every == 0) {
-      WritePng(rgb_, setup_.dump_dir / (setup_.robots[i].name + "_" + std::to_string(robot.frame.frame_index) + ".png"));
+    const bool dump = setup_.dump_every > 0 && robot.frame.frame_index % setup_.dump_every == 0;
+    if (dump) {
+      const std::string stem = setup_.robots[i].name + "_" + std::to_string(robot.frame.frame_index);
+      WritePng(rgb_, setup_.dump_dir / (stem + ".png"));
+      // Ground truth for the same view, the annotation of this frame in the
+      // log (colour-trainer train --train match.lcm --labels DIR/frames).
+      renderer_->RenderClasses(robot.X_FL[setup_.camera_link], setup_.camera, &classes_);
+      WriteClassPng(classes_, setup_.dump_dir / (stem + "_classes.png"));
     }
+    renderer_->SetVisible(robot_bodies_[i], true);
     camera_model_->Apply(&rgb_, rng_);
     RgbToYuvPlanar(rgb_, &robot.frame);
   }

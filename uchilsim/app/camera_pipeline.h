@@ -53,7 +53,9 @@ struct CameraPipelineSetup {
   CameraSpec camera;
   CameraModelParams camera_model;
   uint64_t seed = 0;  ///< of the camera model's noise
-  /// PNG dumps of every n-th raw frame per robot into `dump_dir` (0: none).
+  /// PNG dumps of every n-th raw frame per robot into `dump_dir` (0: none):
+  /// <robot>_<frame_index>.png (before the camera model) and its ground truth
+  /// <robot>_<frame_index>_classes.png (ColorClass ids, colour-trainer's label images).
   int dump_every = 0;
   std::filesystem::path dump_dir;
   /// The overview video; empty: none.
@@ -111,6 +113,7 @@ class CameraPipeline {
   std::vector<BodyId> robot_bodies_;
   BodyId ball_body_;
   RgbImage rgb_, overview_;
+  ClassImage classes_;
 };
 
 }  // namespace uchile::sim

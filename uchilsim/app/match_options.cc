@@ -30,7 +30,8 @@ Usage: uchile-match [options]
   --video             also write DIR/overview.mp4 from the overview camera
   --log-camera        put the robots' camera images in match.lcm too (about 3 MB
                       per robot and simulated second; off by default)
-  --camera-dumps N    also write every Nth camera frame of every robot as DIR/frames/*.png
+  --camera-dumps N    also write every Nth camera frame of every robot as DIR/frames/*.png,
+                      each with its ground-truth class image *_classes.png (colour-trainer)
   --ack-timeout-ms MS a robot process silent this long is named and the match stops (default 2000)
   --lcm-url URL       the match's global bus, udpm://GROUP:PORT?options (default
                       udpm://239.255.76.67:7667?ttl=0&recv_buf_size=2097152); every robot's own

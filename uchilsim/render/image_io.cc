@@ -48,6 +48,22 @@ RgbImage ReadImage(const std::filesystem::path& path) {
   return image;
 }
 
+void WriteClassPng(const ClassImage& classes, const std::filesystem::path& path) {
+  if (classes.width <= 0 || classes.height <= 0)
+    throw std::runtime_error(path.string() + ": empty class image");
+  const cv::Mat ids(classes.height, classes.width, CV_8UC1,
+                    const_cast<std::uint8_t*>(classes.pixels.data()));
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path.string(), ids);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path.string() + ": cannot write the PNG: " + e.what());
+  }
+  if (!ok)
+    throw std::runtime_error(path.string() +
+                             ": cannot write the PNG (is the folder there and writable?)");
+}
+
 RgbImage ClassImageToRgb(const ClassImage& classes) {
   static constexpr std::uint8_t kColours[][3] = {
       {0, 0, 0},        // background

@@ -14,6 +14,9 @@ namespace uchile::sim {
 void WritePng(const RgbImage& image, const std::filesystem::path& path);
 /// Reads a PNG (or any format OpenCV reads) into RGB; throws when it cannot.
 RgbImage ReadImage(const std::filesystem::path& path);
+/// Writes `classes` as a single-channel 8-bit PNG of ColorClass ids (0..8),
+/// the label images colour-trainer reads. Throws std::runtime_error on failure.
+void WriteClassPng(const ClassImage& classes, const std::filesystem::path& path);
 /// A false-colour picture of a class image: each ColorClass in its nominal
 /// colour (background black), for looking at ground truth.
 RgbImage ClassImageToRgb(const ClassImage& classes);
