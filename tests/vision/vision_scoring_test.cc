@@ -23,8 +23,8 @@ namespace {
 using tools::kTable1BallCm;
 using tools::VisionScore;
 
-void ExpectFigures(const VisionScore& s, double recall, double false_rate, double beacon, double goal,
-                   double table_factor) {
+void ExpectFigures(const VisionScore& s, double recall, double false_rate, double beacon,
+                   double goal, double table_factor) {
   EXPECT_GE(s.ball_found, recall * s.ball_eligible);
   EXPECT_LE(s.false_balls, false_rate * s.frames);
   EXPECT_GE(s.beacons_right, beacon * s.beacons);

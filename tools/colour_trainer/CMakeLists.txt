@@ -48,3 +48,12 @@ add_test(NAME colour_trainer.cli
 set_tests_properties(colour_trainer.cli PROPERTIES
   LABELS "tools;integration" TIMEOUT 120
   ENVIRONMENT "UCHILE_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")
+
+# Item 5 end to end: a short match's camera log, trained from the simulator's dumped class images.
+if(TARGET uchile-match)
+  add_test(NAME colour_trainer.match_log
+           COMMAND ${UCHILE_SOURCE_ROOT}/tools/netns-run ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/match_log_test.py)
+  set_tests_properties(colour_trainer.match_log PROPERTIES
+    LABELS "tools;sim;integration" TIMEOUT 900 RUN_SERIAL TRUE
+    ENVIRONMENT "UCHILE_BIN=${CMAKE_BINARY_DIR}/bin;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -133,9 +133,8 @@ std::string TrainingReport::Markdown() const {
   char line[256];
   out << "# Colour table training report\n\n";
   out << "Table: `" << table_file << "`  \nTraining: " << params << "\n\n";
-  out << "Frames: " << train_frames << " for training (" << train_labelled_frames
-      << " annotated), " << test_frames << " held out (" << test_labelled_frames
-      << " annotated)\n\n";
+  out << "Frames: " << train_frames << " for training (" << train_labelled_frames << " annotated), "
+      << test_frames << " held out (" << test_labelled_frames << " annotated)\n\n";
   out << "## Samples per class (training pixels)\n\n| class | pixels |\n|---|---:|\n";
   for (int k = 0; k < perception::kNumColourClasses; ++k) {
     out << "| " << kColourClassNames[k] << " | " << samples_per_class[k] << " |\n";

@@ -55,7 +55,7 @@ struct TrainingReport {
   int train_frames = 0, train_labelled_frames = 0, test_frames = 0, test_labelled_frames = 0;
   std::array<long, perception::kNumColourClasses> samples_per_class{};
   TableTrainer::Stats stats;
-  Confusion confusion;      ///< on the held-out frames
+  Confusion confusion;       ///< on the held-out frames
   std::string picture_file;  ///< side-by-side PNG
   /// Markdown text of the report.
   std::string Markdown() const;

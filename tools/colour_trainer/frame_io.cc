@@ -92,7 +92,8 @@ void PaintPolygons(const fs::path& file, int width, int height, std::vector<std:
     const std::string field = "polygons[" + std::to_string(index++) + "]";
     if (!polygon.IsMap() || !polygon["class"] || !polygon["points"] ||
         !polygon["points"].IsSequence()) {
-      throw ConfigError(file.string() + ": " + field + ": expected {class: NAME, points: [[x, y], ...]}");
+      throw ConfigError(file.string() + ": " + field +
+                        ": expected {class: NAME, points: [[x, y], ...]}");
     }
     const std::string name = polygon["class"].as<std::string>();
     const auto c = perception::ColourClassFromName(name);
@@ -115,7 +116,8 @@ void PaintPolygons(const fs::path& file, int width, int height, std::vector<std:
     if (points.size() < 3) {
       throw ConfigError(file.string() + ": " + field + ".points: a polygon needs 3 points or more");
     }
-    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{points}, cv::Scalar(static_cast<int>(*c)));
+    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{points},
+                 cv::Scalar(static_cast<int>(*c)));
   }
 }
 
@@ -188,7 +190,8 @@ void AttachAnnotations(const fs::path& folder, LabelledFrame* frame) {
   if (fs::is_directory(folder)) {
     for (const auto& entry : fs::directory_iterator(folder)) {
       const std::string file = entry.path().filename().string();
-      if (file.starts_with(prefix) && entry.path().extension() == ".png") masks.push_back(entry.path());
+      if (file.starts_with(prefix) && entry.path().extension() == ".png")
+        masks.push_back(entry.path());
     }
   }
   std::sort(masks.begin(), masks.end());
@@ -222,9 +225,10 @@ std::vector<LabelledFrame> ReadLcmLog(const fs::path& log, const std::string& ch
   long event = 0;
   constexpr std::size_t kHeader = 4 + 8 + 8 + 4 + 4;
   while (at < bytes.size()) {
-    const std::string where = log.string() + ": event " + std::to_string(event) + " at byte " +
-                              std::to_string(at);
-    if (bytes.size() - at < kHeader) throw ConfigError(where + ": truncated event header (corrupt log?)");
+    const std::string where =
+        log.string() + ": event " + std::to_string(event) + " at byte " + std::to_string(at);
+    if (bytes.size() - at < kHeader)
+      throw ConfigError(where + ": truncated event header (corrupt log?)");
     if (BigEndian32(data + at) != kLcmSync) {
       throw ConfigError(where + ": bad sync word (not an LCM log, or corrupt)");
     }
@@ -240,8 +244,8 @@ std::vector<LabelledFrame> ReadLcmLog(const fs::path& log, const std::string& ch
     const bool wanted = channel.empty() ? name.ends_with("/camera") : name == channel;
     if (!wanted) continue;
     uchile_msgs::camera_frame_t msg{};
-    if (msg.decode(payload, 0, static_cast<int>(data_len)) < 0 || msg.width <= 0 || msg.height <= 0 ||
-        static_cast<int>(msg.y.size()) != msg.height) {
+    if (msg.decode(payload, 0, static_cast<int>(data_len)) < 0 || msg.width <= 0 ||
+        msg.height <= 0 || static_cast<int>(msg.y.size()) != msg.height) {
       throw ConfigError(where + ": channel " + name + ": not a camera_frame_t (corrupt log?)");
     }
     LabelledFrame frame;

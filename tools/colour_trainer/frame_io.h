@@ -38,8 +38,8 @@ namespace uchile::tools {
 inline constexpr std::uint8_t kUnlabelled = 255;
 
 struct LabelledFrame {
-  std::string name;    ///< annotation stem: file stem, or <robot>_<frame_index>
-  std::string source;  ///< for messages: the file (and event)
+  std::string name;              ///< annotation stem: file stem, or <robot>_<frame_index>
+  std::string source;            ///< for messages: the file (and event)
   std::filesystem::path folder;  ///< where its annotations are looked up by default
   perception::YuvImage image;
   /// Empty: no annotation; else width x height class ids or kUnlabelled.
@@ -47,8 +47,8 @@ struct LabelledFrame {
 };
 
 struct FrameReadOptions {
-  std::string channel;            ///< LCM channel; empty: every "*/camera"
-  int raw_width_px = 208;         ///< size of .yuv files (ERS-7)
+  std::string channel;     ///< LCM channel; empty: every "*/camera"
+  int raw_width_px = 208;  ///< size of .yuv files (ERS-7)
   int raw_height_px = 160;
   std::filesystem::path labels_folder;  ///< empty: next to each frame
 };

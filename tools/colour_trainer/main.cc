@@ -8,8 +8,8 @@
 //     --dilation 1 --dilation-passes 2 --dilate-background --erosion off
 //     --out config/vision/colour_table_uchilsim.txt
 // Exit status: 0 done, 2 bad input (the message names the file and field), 1 other failures.
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -34,7 +34,8 @@ namespace fs = std::filesystem;
 using namespace uchile;
 using tools::LabelledFrame;
 
-constexpr const char* kUsage = R"(usage: colour-trainer COMMAND [options]   (COMMAND --help for its options)
+constexpr const char* kUsage =
+    R"(usage: colour-trainer COMMAND [options]   (COMMAND --help for its options)
 
 Trains vision's 64x64x64 YUV colour table (report §2.1) from recorded frames.
   train       from annotations: label images, per-class masks or polygons per frame,
@@ -45,7 +46,8 @@ Trains vision's 64x64x64 YUV colour table (report §2.1) from recorded frames.
 Docs: docs/colour-trainer.md. Exit status 2: bad input (the message names the file).
 )";
 
-constexpr const char* kFrameOptions = R"(Frames (each option may be repeated; docs/colour-trainer.md "Inputs"):
+constexpr const char* kFrameOptions =
+    R"(Frames (each option may be repeated; docs/colour-trainer.md "Inputs"):
   --train PATH        training frames: an LCM log of camera_frame_t (every */camera
                       channel), a .png, a raw planar .yuv, or a folder of .png/.yuv
   --channel NAME      only this LCM channel (e.g. red1/camera)
@@ -66,6 +68,7 @@ constexpr const char* kTrainUsage = R"(usage: colour-trainer train [options] --o
 
 Trains the table from annotated frames; every labelled pixel is a sample.
   --test PATH         held-out frames (as --train) for the report's confusion matrix
+  --hold-out K        every K-th annotated --train frame is held out (scored, not trained)
   --sim-train N       also N UCHILSIM frames rendered here, labelled by their ground truth
   --sim-test N        N held-out UCHILSIM frames
   --sim-seed S        scene and camera-noise seed of --sim-train (default 2005)
@@ -154,7 +157,8 @@ bool CommonOption(const std::string& arg, Args* args, Common* c) {
   } else if (arg == "--raw-size") {
     const std::string v = args->Value(arg);
     const auto x = v.find('x');
-    if (x == std::string::npos) throw ConfigError("option --raw-size: expected WxH, got '" + v + "'");
+    if (x == std::string::npos)
+      throw ConfigError("option --raw-size: expected WxH, got '" + v + "'");
     c->read.raw_width_px = Integer(arg, v.substr(0, x), 1, 4096);
     c->read.raw_height_px = Integer(arg, v.substr(x + 1), 1, 4096);
   } else if (arg == "--labels") {
@@ -207,13 +211,14 @@ LabelledFrame FromScene(const tools::VisionSceneFrame& s, const std::string& nam
 
 void SaveTable(const perception::ColourTable& table, const Common& c, const std::string& what) {
   if (c.out.empty()) throw ConfigError("option --out: the table file is required");
-  table.Save(c.out, {"Colour table trained by colour-trainer (docs/colour-trainer.md) from " + what + ".",
-                     "Command (outputs left out): colour-trainer" + c.command_line,
-                     "Format: perception/colour_table.h, docs/vision.md."});
+  table.Save(c.out,
+             {"Colour table trained by colour-trainer (docs/colour-trainer.md) from " + what + ".",
+              "Command (outputs left out): colour-trainer" + c.command_line,
+              "Format: perception/colour_table.h, docs/vision.md."});
 }
 
 int Train(Args* args, Common* c) {
-  int sim_train = 0, sim_test = 0, picture_frames = 4;
+  int sim_train = 0, sim_test = 0, picture_frames = 4, hold_out = 0;
   unsigned long sim_seed = 2005, sim_test_seed = 7;
   bool camera_model = true;
   fs::path report_dir;
@@ -225,6 +230,8 @@ int Train(Args* args, Common* c) {
     } else if (CommonOption(arg, args, c)) {
     } else if (arg == "--test") {
       c->test.push_back(args->Value(arg));
+    } else if (arg == "--hold-out") {
+      hold_out = Integer(arg, args->Value(arg), 2, 1000);
     } else if (arg == "--sim-train") {
       sim_train = Integer(arg, args->Value(arg), 0, 100000);
     } else if (arg == "--sim-test") {
@@ -251,17 +258,27 @@ int Train(Args* args, Common* c) {
   tools::TrainingReport report;
   tools::ColourSamples samples;
   // Recorded frames first (all in memory: a few hundred at most), then simulated ones, streamed.
-  const std::vector<LabelledFrame> train = ReadAll(c->train, c->read);
-  for (const LabelledFrame& f : train) {
+  std::vector<LabelledFrame> train = ReadAll(c->train, c->read);
+  std::vector<LabelledFrame> held_out;
+  int unannotated = 0, annotated = 0;
+  std::string first_unannotated;
+  for (LabelledFrame& f : train) {
     if (f.labels.empty()) {
-      std::cerr << "colour-trainer: " << f.source << ": no annotations found for frame '" << f.name
-                << "' (skipped)\n";
+      if (unannotated++ == 0) first_unannotated = f.source;
+      continue;
+    }
+    if (hold_out > 0 && ++annotated % hold_out == 0) {
+      held_out.push_back(std::move(f));
       continue;
     }
     AddSamples(f, &samples);
     ++report.train_labelled_frames;
   }
-  report.train_frames = static_cast<int>(train.size());
+  if (unannotated > 0) {
+    std::cerr << "colour-trainer: " << unannotated << " training frame(s) without annotations "
+              << "skipped (the first: " << first_unannotated << ")\n";
+  }
+  report.train_frames = static_cast<int>(train.size() - held_out.size());
   std::unique_ptr<tools::VisionScene> scene;
   if (sim_train > 0 || sim_test > 0) {
     scene = std::make_unique<tools::VisionScene>(
@@ -279,10 +296,12 @@ int Train(Args* args, Common* c) {
     throw ConfigError("train: the training frames hold no labelled pixel (annotations missing?)");
   }
   const perception::ColourTable table = trainer.Train(samples, &report.stats);
-  SaveTable(table, *c,
-            std::to_string(report.train_labelled_frames) + " annotated frames, " + trainer.Describe());
+  SaveTable(
+      table, *c,
+      std::to_string(report.train_labelled_frames) + " annotated frames, " + trainer.Describe());
 
   std::vector<LabelledFrame> test = ReadAll(c->test, c->read);
+  for (LabelledFrame& f : held_out) test.push_back(std::move(f));
   for (int i = 0; i < sim_test; ++i) {
     scene->RandomFrame(test_rng, &scene_frame);
     test.push_back(FromScene(scene_frame, "sim_test_" + std::to_string(i)));
@@ -314,10 +333,11 @@ int Train(Args* args, Common* c) {
               report.train_frames, report.train_labelled_frames, samples.TotalPixels(),
               report.params.c_str());
   if (report.confusion.Total() > 0) {
-    std::printf("held-out: %d frames, %ld labelled pixels, accuracy %.2f%% over the relevant classes, "
-                "%.2f%% over all\n",
-                report.test_labelled_frames, report.confusion.Total(),
-                100 * report.confusion.RelevantAccuracy(), 100 * report.confusion.Accuracy());
+    std::printf(
+        "held-out: %d frames, %ld labelled pixels, accuracy %.2f%% over the relevant classes, "
+        "%.2f%% over all\n",
+        report.test_labelled_frames, report.confusion.Total(),
+        100 * report.confusion.RelevantAccuracy(), 100 * report.confusion.Accuracy());
   }
   if (!report_dir.empty()) std::printf("report: %s\n", (report_dir / "report.md").c_str());
   return 0;

@@ -53,7 +53,8 @@ bool PaintSession::Undo() {
   if (strokes_.empty()) return false;
   const Stroke& s = strokes_.back();
   LabelledFrame& f = frames_[static_cast<std::size_t>(s.frame)];
-  for (auto it = s.old_labels.rbegin(); it != s.old_labels.rend(); ++it) f.labels[it->first] = it->second;
+  for (auto it = s.old_labels.rbegin(); it != s.old_labels.rend(); ++it)
+    f.labels[it->first] = it->second;
   current_ = s.frame;
   strokes_.pop_back();
   Retrain();

@@ -68,13 +68,15 @@ cv::Mat Draw(const State& s) {
       if (f.labels[i] != kUnlabelled) {  // painted: half the class colour
         const cv::Vec3b c = Bgr(f.labels[i] == 0 ? 0 : f.labels[i]);
         for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>((p[k] + c[k]) / 2);
-        if (f.labels[i] == 0) p = cv::Vec3b(p[0] / 2 + 60, p[1] / 2, p[2] / 2 + 60);  // background: purple tint
+        if (f.labels[i] == 0)
+          p = cv::Vec3b(p[0] / 2 + 60, p[1] / 2, p[2] / 2 + 60);  // background: purple tint
       }
       left.at<cv::Vec3b>(y, x) = p;
       right.at<cv::Vec3b>(y, x) = Bgr(segmented[i]);
     }
   }
-  cv::resize(left, canvas(cv::Rect(0, 0, w * scale, h * scale)), {}, scale, scale, cv::INTER_NEAREST);
+  cv::resize(left, canvas(cv::Rect(0, 0, w * scale, h * scale)), {}, scale, scale,
+             cv::INTER_NEAREST);
   cv::resize(right, canvas(cv::Rect(w * scale + kGap, 0, w * scale, h * scale)), {}, scale, scale,
              cv::INTER_NEAREST);
   if (s.mouse_x >= 0 && s.mouse_x < w * scale && s.mouse_y < h * scale) {
@@ -83,17 +85,18 @@ cv::Mat Draw(const State& s) {
   }
   const int c = static_cast<int>(session.selected());
   char line[256];
-  std::snprintf(line, sizeof line, "class %d %s | frame %d/%d %s | brush %d px | strokes %d | samples %ld",
-                c, std::string(perception::kColourClassNames[c]).c_str(), session.current() + 1,
-                session.num_frames(), f.name.c_str(), session.brush_radius_px(), session.num_strokes(),
-                session.samples().TotalPixels());
+  std::snprintf(line, sizeof line,
+                "class %d %s | frame %d/%d %s | brush %d px | strokes %d | samples %ld", c,
+                std::string(perception::kColourClassNames[c]).c_str(), session.current() + 1,
+                session.num_frames(), f.name.c_str(), session.brush_radius_px(),
+                session.num_strokes(), session.samples().TotalPixels());
   const int y0 = h * scale;
   cv::rectangle(canvas, cv::Rect(4, y0 + 6, 16, 16), Bgr(c), cv::FILLED);
-  cv::putText(canvas, line, {26, y0 + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(230, 230, 230), 1,
-              cv::LINE_AA);
-  cv::putText(canvas,
-              "0-8 class  mouse paint  n/p frame  u undo  +/- brush  s save  q save+quit  Esc quit",
-              {26, y0 + 42}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(170, 170, 170), 1, cv::LINE_AA);
+  cv::putText(canvas, line, {26, y0 + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(230, 230, 230),
+              1, cv::LINE_AA);
+  cv::putText(
+      canvas, "0-8 class  mouse paint  n/p frame  u undo  +/- brush  s save  q save+quit  Esc quit",
+      {26, y0 + 42}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(170, 170, 170), 1, cv::LINE_AA);
   return canvas;
 }
 
@@ -101,7 +104,8 @@ cv::Mat Draw(const State& s) {
 
 bool RunPaintWindow(PaintSession* session, const PaintWindowOptions& options) {
   if (std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr) {
-    throw ConfigError("paint: no display (DISPLAY is not set); the interactive mode needs a window");
+    throw ConfigError(
+        "paint: no display (DISPLAY is not set); the interactive mode needs a window");
   }
   State state{session, &options};
   try {

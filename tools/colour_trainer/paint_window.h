@@ -23,7 +23,7 @@
 namespace uchile::tools {
 
 struct PaintWindowOptions {
-  int scale = 3;                        ///< window pixels per frame pixel
+  int scale = 3;  ///< window pixels per frame pixel
   std::string title = "colour-trainer";
   /// Called on s and q: writes what the user asked for.
   std::function<void(const PaintSession&)> save;

@@ -141,7 +141,8 @@ void TableTrainer::Erode(int radius, const std::vector<int>& before_dilation,
     for (int u = 0; u < kN; ++u) {
       for (int v = 0; v < kN; ++v) {
         const int c = ColourTable::CellIndex(y, u, v);
-        if (before[c] == kEmpty || before_dilation[c] != kEmpty) continue;  // only what dilation added
+        if (before[c] == kEmpty || before_dilation[c] != kEmpty)
+          continue;  // only what dilation added
         bool faces_outside = false;
         ForCube(y, u, v, radius, [&](int n) {
           faces_outside = faces_outside || before[n] == kEmpty || before[n] == kBackground;
@@ -179,7 +180,8 @@ perception::ColourTable TableTrainer::Train(const ColourSamples& samples, Stats*
   if (params_.median) {
     const std::vector<int> before = label;
     Median(params_.median_radius, &label);
-    for (int c = 0; c < ColourTable::kNumCells; ++c) s.after_median_changed += before[c] != label[c];
+    for (int c = 0; c < ColourTable::kNumCells; ++c)
+      s.after_median_changed += before[c] != label[c];
   }
   const std::vector<int> before_dilation = label;
   if (params_.dilation) {

@@ -72,15 +72,15 @@ class ColourSamples {
 class TableTrainer {
  public:
   struct Params {
-    int min_votes = 1;           ///< votes a cell needs to be trained (>= 1)
-    bool median = true;          ///< step 2 on
-    int median_radius = 1;       ///< [cells] cube half-size, 1..4
-    bool dilation = true;        ///< step 3 on
-    int dilation_radius = 1;     ///< [cells] 1..4
-    int dilation_passes = 4;     ///< 1..16
+    int min_votes = 1;               ///< votes a cell needs to be trained (>= 1)
+    bool median = true;              ///< step 2 on
+    int median_radius = 1;           ///< [cells] cube half-size, 1..4
+    bool dilation = true;            ///< step 3 on
+    int dilation_radius = 1;         ///< [cells] 1..4
+    int dilation_passes = 4;         ///< 1..16
     bool dilate_background = false;  ///< background grows too (the shipped table's generator)
-    bool erosion = true;         ///< step 4 on
-    int erosion_radius = 1;      ///< [cells] 1..4
+    bool erosion = true;             ///< step 4 on
+    int erosion_radius = 1;          ///< [cells] 1..4
   };
   /// Trained cells after each step (for the report).
   struct Stats {

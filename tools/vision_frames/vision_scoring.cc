@@ -18,8 +18,8 @@ using perception::ObjectPercept;
 double VisionScore::Rms(int b) const { return count[b] ? std::sqrt(sq_error[b] / count[b]) : 0; }
 
 void VisionScore::Print() const {
-  std::printf("frames %d\nball recall %d/%d = %.1f%%\nfalse balls %d = %.2f%% of frames\n",
-              frames, ball_found, ball_eligible, 100.0 * ball_found / std::max(ball_eligible, 1),
+  std::printf("frames %d\nball recall %d/%d = %.1f%%\nfalse balls %d = %.2f%% of frames\n", frames,
+              ball_found, ball_eligible, 100.0 * ball_found / std::max(ball_eligible, 1),
               false_balls, 100.0 * false_balls / std::max(frames, 1));
   std::printf("beacon identity %d/%d = %.1f%%\ngoals %d/%d = %.1f%%\n", beacons_right, beacons,
               100.0 * beacons_right / std::max(beacons, 1), goals_found, goals_eligible,
@@ -144,7 +144,8 @@ VisionScore ScoreVision(const std::filesystem::path& root, int num_frames, unsig
   const ConfigPath config(root / "config", "", "");
   const auto params = perception::Vision::LoadConfig(config, nullptr);
   perception::Vision vision(
-      params, table ? *table : perception::ColourTable::Load(root / "config" / params.vision.colour_table),
+      params,
+      table ? *table : perception::ColourTable::Load(root / "config" / params.vision.colour_table),
       scene.model().camera, scene.kinematics());
   perception::Vision::Output out;
   VisionSceneFrame frame;

@@ -79,10 +79,11 @@ TEST(ColourTrainerOnSimFrames, BallAndBeaconRecallWithinTwoPointsOfTheShippedTab
   for (const int frames : {100, 1000}) {
     const VisionScore t = ScoreVision(UCHILE_SOURCE_ROOT, frames, 7, trained);
     const VisionScore s = ScoreVision(UCHILE_SOURCE_ROOT, frames, 7);
-    std::printf("%d frames: ball recall %d/%d trained, %d/%d shipped; beacon identity %d/%d "
-                "trained, %d/%d shipped\n",
-                frames, t.ball_found, t.ball_eligible, s.ball_found, s.ball_eligible,
-                t.beacons_right, t.beacons, s.beacons_right, s.beacons);
+    std::printf(
+        "%d frames: ball recall %d/%d trained, %d/%d shipped; beacon identity %d/%d "
+        "trained, %d/%d shipped\n",
+        frames, t.ball_found, t.ball_eligible, s.ball_found, s.ball_eligible, t.beacons_right,
+        t.beacons, s.beacons_right, s.beacons);
     EXPECT_GE(t.ball_eligible, frames / 5);
     EXPECT_GE(100 * t.BallRecall(), 100 * s.BallRecall() - 2) << frames << " frames";
     EXPECT_GE(t.beacons, frames / 5);
@@ -113,11 +114,11 @@ TEST(ColourTrainerOnSimFrames, EachOfMedianDilationAndErosionRaisesHeldOutAccura
   const double a_all = Train(all, "median + dilation + erosion").Accuracy();
   const double a_no_median = Train(all_but_median, "all but the median").Accuracy();
   const double a_no_erosion = Train(all_but_erosion, "all but the erosion").Accuracy();
-  std::printf("gains [points]: median %+.3f, dilation %+.3f, erosion after dilation %+.3f; in the "
-              "full pipeline: median %+.3f, erosion %+.3f, all %+.3f\n",
-              100 * (a_median - a_raw), 100 * (a_dilation - a_raw),
-              100 * (a_dilation_erosion - a_dilation), 100 * (a_all - a_no_median),
-              100 * (a_all - a_no_erosion), 100 * (a_all - a_raw));
+  std::printf(
+      "gains [points]: median %+.3f, dilation %+.3f, erosion after dilation %+.3f; in the "
+      "full pipeline: median %+.3f, erosion %+.3f, all %+.3f\n",
+      100 * (a_median - a_raw), 100 * (a_dilation - a_raw), 100 * (a_dilation_erosion - a_dilation),
+      100 * (a_all - a_no_median), 100 * (a_all - a_no_erosion), 100 * (a_all - a_raw));
   // Each step alone on the raw samples (erosion only undoes dilation, so it
   // is shown on top of it):
   EXPECT_GT(a_median, a_raw);

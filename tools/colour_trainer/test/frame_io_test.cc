@@ -63,7 +63,8 @@ void ExpectError(F&& f, const std::vector<std::string>& parts) {
     f();
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
-    for (const std::string& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    for (const std::string& p : parts)
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
   }
 }
 
@@ -107,7 +108,8 @@ TEST(FrameIo, ACorruptLogIsAnErrorNamingTheFileAndTheEvent) {
 
 TEST(FrameIo, AMissingFrameIsAnErrorNamingIt) {
   const fs::path dir = TempDir();
-  ExpectError([&] { ReadFrames(dir / "nowhere.png", {}); }, {(dir / "nowhere.png").string(), "no such"});
+  ExpectError([&] { ReadFrames(dir / "nowhere.png", {}); },
+              {(dir / "nowhere.png").string(), "no such"});
 }
 
 TEST(FrameIo, PngAndRawYuvFramesAndTheirSizeCheck) {
@@ -166,7 +168,8 @@ TEST(FrameIo, AnUnknownClassNameIsAnErrorNamingTheFileAndField) {
   sim::RgbImage rgb;
   rgb.Resize(10, 10);
   sim::WritePng(rgb, dir / "f.png");
-  Write(dir / "f_polygons.yaml", "polygons:\n  - class: purple\n    points: [[1, 1], [5, 1], [5, 5]]\n");
+  Write(dir / "f_polygons.yaml",
+        "polygons:\n  - class: purple\n    points: [[1, 1], [5, 1], [5, 5]]\n");
   ExpectError([&] { ReadFrames(dir / "f.png", {}); },
               {"f_polygons.yaml", "polygons[0].class", "unknown class 'purple'"});
   fs::remove(dir / "f_polygons.yaml");

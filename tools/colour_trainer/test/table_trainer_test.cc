@@ -14,8 +14,12 @@ constexpr int kOrange = static_cast<int>(ColourClass::kOrange);
 constexpr int kRed = static_cast<int>(ColourClass::kRed);
 
 std::vector<int> EmptyLabels() { return std::vector<int>(ColourTable::kNumCells, kEmpty); }
-int At(const std::vector<int>& l, int y, int u, int v) { return l[ColourTable::CellIndex(y, u, v)]; }
-void Set(std::vector<int>* l, int y, int u, int v, int c) { (*l)[ColourTable::CellIndex(y, u, v)] = c; }
+int At(const std::vector<int>& l, int y, int u, int v) {
+  return l[ColourTable::CellIndex(y, u, v)];
+}
+void Set(std::vector<int>* l, int y, int u, int v, int c) {
+  (*l)[ColourTable::CellIndex(y, u, v)] = c;
+}
 
 // A pixel in the middle of cell (y, u, v).
 void AddCell(ColourSamples* s, int y, int u, int v, ColourClass c, int votes = 1) {
