@@ -1,5 +1,8 @@
 #include "tools/colour_trainer/paint_session.h"
 
+#include <algorithm>
+#include <cstdlib>
+
 #include "common/config.h"
 
 namespace uchile::tools {
@@ -20,10 +23,14 @@ void PaintSession::BeginStroke() {
   if (in_stroke_) EndStroke();
   strokes_.push_back({current_, {}});
   in_stroke_ = true;
+  has_last_ = false;
 }
 
 void PaintSession::Paint(int x_px, int y_px) {
   if (!in_stroke_) BeginStroke();
+  last_x_px_ = x_px;
+  last_y_px_ = y_px;
+  has_last_ = true;
   LabelledFrame& f = frames_[static_cast<std::size_t>(current_)];
   const int r = brush_radius_px_;
   const auto label = static_cast<std::uint8_t>(selected_);
@@ -35,6 +42,18 @@ void PaintSession::Paint(int x_px, int y_px) {
       strokes_.back().old_labels.emplace_back(i, f.labels[i]);
       f.labels[i] = label;
     }
+  }
+}
+
+void PaintSession::PaintTo(int x_px, int y_px) {
+  if (!in_stroke_ || !has_last_) {
+    Paint(x_px, y_px);
+    return;
+  }
+  const int x0 = last_x_px_, y0 = last_y_px_;
+  const int steps = std::max({std::abs(x_px - x0), std::abs(y_px - y0), 1});
+  for (int i = 1; i <= steps; ++i) {
+    Paint(x0 + (x_px - x0) * i / steps, y0 + (y_px - y0) * i / steps);
   }
 }
 

@@ -39,6 +39,9 @@ class PaintSession {
   /// retrains the table). Paint outside the frame is clipped.
   void BeginStroke();
   void Paint(int x_px, int y_px);
+  /// Paints along the segment from the previous Paint of this stroke to
+  /// (x_px, y_px), so a fast drag leaves no gaps; the first call is a Paint.
+  void PaintTo(int x_px, int y_px);
   void EndStroke();
   /// Removes the last stroke (of any frame; goes to that frame). False if none.
   bool Undo();
@@ -62,6 +65,8 @@ class PaintSession {
   int brush_radius_px_ = 3;
   std::vector<Stroke> strokes_;
   bool in_stroke_ = false;
+  bool has_last_ = false;              // the stroke has painted
+  int last_x_px_ = 0, last_y_px_ = 0;  // its last brush centre
   ColourSamples samples_;
   perception::ColourTable table_;
 };

@@ -43,7 +43,7 @@ void OnMouse(int event, int x, int y, int flags, void* data) {
     s->session->BeginStroke();
     s->session->Paint(fx, fy);
   } else if (event == cv::EVENT_MOUSEMOVE && s->painting && (flags & cv::EVENT_FLAG_LBUTTON)) {
-    if (inside) s->session->Paint(fx, fy);
+    if (inside) s->session->PaintTo(fx, fy);
   } else if (event == cv::EVENT_LBUTTONUP && s->painting) {
     s->painting = false;
     s->session->EndStroke();

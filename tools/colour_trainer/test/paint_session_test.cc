@@ -54,6 +54,17 @@ TEST(PaintSession, AStrokeTrainsTheTableAndUndoTakesItBack) {
   EXPECT_FALSE(s.Undo());
 }
 
+TEST(PaintSession, ADragPaintsTheWholeSegmentBetweenPointerPositions) {
+  PaintSession s(Frames(1), TableTrainer::Params{});
+  s.SetBrushRadius(0);
+  s.BeginStroke();
+  s.PaintTo(2, 5);
+  s.PaintTo(9, 5);  // one pointer event 7 px further
+  s.EndStroke();
+  EXPECT_EQ(s.samples().TotalPixels(), 8) << "x = 2..9 on row 5";
+  for (int x = 2; x <= 9; ++x) EXPECT_EQ(s.frame().labels[5 * 20 + x], 7);
+}
+
 TEST(PaintSession, PaintingOutsideTheFrameIsClippedAndFramesStayInRange) {
   PaintSession s(Frames(1), TableTrainer::Params{});
   s.Paint(-5, 100);
