@@ -2,6 +2,7 @@
 // frames (UChile1 2005 technical report §2.1; docs/colour-trainer.md).
 //   colour-trainer train ...       from annotation files (or UCHILSIM ground truth)
 //   colour-trainer paint ...       interactively, painting regions in a window
+//   colour-trainer score ...       a table's accuracy and confusion matrix on annotated frames
 //   colour-trainer sim-frames ...  UCHILSIM frames with their ground-truth class images
 // It replaces colour-table-generator: the shipped UCHILSIM table is
 //   colour-trainer train --sim-train 1000 --sim-seed 2005 --min-votes 2 --median off
@@ -42,6 +43,7 @@ Trains vision's 64x64x64 YUV colour table (report §2.1) from recorded frames.
               or UCHILSIM's ground-truth class images; writes the table and a report
   paint       interactively: paint regions of each class on the frames in a window,
               with undo, frame stepping and the live segmentation
+  score       score a table (a trained one, the shipped one) on annotated frames
   sim-frames  render UCHILSIM frames with their ground-truth class images (PNG)
 Docs: docs/colour-trainer.md. Exit status 2: bad input (the message names the file).
 )";
@@ -391,6 +393,81 @@ int Paint(Args* args, Common* c) {
   return 0;
 }
 
+constexpr const char* kScoreUsage = R"(usage: colour-trainer score --table FILE [options]
+
+Scores a colour table on annotated frames: pixel accuracy and the confusion matrix.
+  --table FILE        the table (vision's format)
+  --test PATH         annotated frames (as train's --train; repeatable)
+  --labels DIR, --channel NAME, --raw-size WxH   as for train
+  --sim-test N        N UCHILSIM frames with their ground truth
+  --sim-test-seed S   their seed (default 7)
+  --report DIR        DIR/report.md and DIR/side_by_side.png
+)";
+
+int Score(Args* args, Common* c) {
+  fs::path table_file, report_dir;
+  int sim_test = 0;
+  unsigned long sim_test_seed = 7;
+  while (!args->Done()) {
+    const std::string arg = args->Next();
+    if (arg == "--help") {
+      std::cout << kScoreUsage;
+      return 0;
+    } else if (arg == "--table") {
+      table_file = args->Value(arg);
+    } else if (arg == "--test") {
+      c->test.push_back(args->Value(arg));
+    } else if (arg == "--labels" || arg == "--channel" || arg == "--raw-size") {
+      CommonOption(arg, args, c);
+    } else if (arg == "--sim-test") {
+      sim_test = Integer(arg, args->Value(arg), 0, 100000);
+    } else if (arg == "--sim-test-seed") {
+      sim_test_seed = static_cast<unsigned long>(Integer(arg, args->Value(arg), 0, 2147483647));
+    } else if (arg == "--report") {
+      report_dir = args->Value(arg);
+    } else {
+      throw ConfigError("score: unknown option '" + arg + "' (see colour-trainer score --help)");
+    }
+  }
+  if (table_file.empty()) throw ConfigError("option --table: the table to score is required");
+  const perception::ColourTable table = perception::ColourTable::Load(table_file);
+  std::vector<LabelledFrame> test = ReadAll(c->test, c->read);
+  if (sim_test > 0) {
+    tools::VisionScene scene({UCHILE_SOURCE_ROOT, "ERS-7", 4, true});
+    std::mt19937_64 rng(sim_test_seed);
+    tools::VisionSceneFrame f;
+    for (int i = 0; i < sim_test; ++i) {
+      scene.RandomFrame(rng, &f);
+      test.push_back(FromScene(f, "sim_test_" + std::to_string(i)));
+    }
+  }
+  tools::TrainingReport report;
+  report.table_file = table_file.string();
+  report.params = "(scored only)";
+  std::vector<const LabelledFrame*> picture;
+  for (const LabelledFrame& f : test) {
+    report.confusion.Add(table, f);
+    report.test_labelled_frames += !f.labels.empty();
+    if (picture.size() < 4 && !f.labels.empty()) picture.push_back(&f);
+  }
+  report.test_frames = static_cast<int>(test.size());
+  if (report.confusion.Total() == 0) {
+    throw ConfigError("score: no annotated frames to score on (give --test PATH or --sim-test N)");
+  }
+  if (!report_dir.empty()) {
+    fs::create_directories(report_dir);
+    report.picture_file = (report_dir / "side_by_side.png").string();
+    sim::WritePng(tools::SideBySide(table, picture, 2), report.picture_file);
+    std::ofstream(report_dir / "report.md") << report.Markdown();
+  }
+  std::printf(
+      "%s on %d frames, %ld labelled pixels: accuracy %.2f%% over the relevant classes, "
+      "%.2f%% over all\n",
+      table_file.c_str(), report.test_labelled_frames, report.confusion.Total(),
+      100 * report.confusion.RelevantAccuracy(), 100 * report.confusion.Accuracy());
+  return 0;
+}
+
 int SimFrames(Args* args) {
   fs::path out;
   int count = 20;
@@ -457,10 +534,13 @@ int Run(int argc, char** argv) {
     return Train(&args, &common);
   } else if (command == "paint") {
     return Paint(&args, &common);
+  } else if (command == "score") {
+    return Score(&args, &common);
   } else if (command == "sim-frames") {
     return SimFrames(&args);
   }
-  throw ConfigError("unknown command '" + command + "' (train, paint or sim-frames; see --help)");
+  throw ConfigError("unknown command '" + command +
+                    "' (train, paint, score or sim-frames; see --help)");
 }
 
 }  // namespace

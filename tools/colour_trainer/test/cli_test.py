@@ -50,7 +50,8 @@ def expect_error(what, args, *parts):
 def main():
     work = tempfile.mkdtemp(prefix="colour_trainer_cli_")
     table = os.path.join(work, "table.txt")
-    for args in (["--help"], ["train", "--help"], ["paint", "--help"], ["sim-frames", "--help"]):
+    for args in (["--help"], ["train", "--help"], ["paint", "--help"], ["score", "--help"],
+                 ["sim-frames", "--help"]):
         code, out = run(*args)
         check(code == 0 and "usage: colour-trainer" in out, f"{' '.join(args)} prints the usage")
     code, out = run("frobnicate")
@@ -110,6 +111,10 @@ def main():
     check(os.path.getsize(os.path.join(report, "side_by_side.png")) > 10000, "the side-by-side picture is written")
     with open(table) as f:
         check("uchile_colour_table 1" in f.read(), "the table is in vision's format")
+    code, scored = run("score", "--table", table, "--test", test)
+    check(code == 0 and accuracy.group(0) in scored, "score gives the trained table the same held-out accuracy")
+    missing_table = os.path.join(work, "no_table.txt")
+    expect_error("a missing table", ["score", "--table", missing_table, "--test", test], missing_table)
 
     shutil.rmtree(work)
     if failures:
