@@ -65,11 +65,10 @@ cv::Mat Draw(const State& s) {
     for (int x = 0; x < w; ++x) {
       const std::size_t i = f.image.Index(x, y);
       cv::Vec3b p(rgb.pixels[3 * i + 2], rgb.pixels[3 * i + 1], rgb.pixels[3 * i]);
-      if (f.labels[i] != kUnlabelled) {  // painted: half the class colour
-        const cv::Vec3b c = Bgr(f.labels[i] == 0 ? 0 : f.labels[i]);
+      // Painted pixels: half the class colour; background (black) as purple, to be seen.
+      if (f.labels[i] != kUnlabelled) {
+        const cv::Vec3b c = f.labels[i] == 0 ? cv::Vec3b(128, 0, 128) : Bgr(f.labels[i]);
         for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>((p[k] + c[k]) / 2);
-        if (f.labels[i] == 0)
-          p = cv::Vec3b(p[0] / 2 + 60, p[1] / 2, p[2] / 2 + 60);  // background: purple tint
       }
       left.at<cv::Vec3b>(y, x) = p;
       right.at<cv::Vec3b>(y, x) = Bgr(segmented[i]);
