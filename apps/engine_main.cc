@@ -6,6 +6,7 @@
 // several times a second it tells its teammates where it and the ball are and
 // what it does (team_message_t).
 
+#include <algorithm>
 #include <cmath>
 
 #include "apps/process_setup.h"
@@ -22,6 +23,7 @@
 #include "uchile_msgs/game_state_t.hpp"
 #include "uchile_msgs/localization_t.hpp"
 #include "uchile_msgs/odometry_t.hpp"
+#include "uchile_msgs/strategy_status_t.hpp"
 #include "uchile_msgs/team_inbox_t.hpp"
 #include "uchile_msgs/team_message_t.hpp"
 #include "uchile_msgs/vision_percepts_t.hpp"
@@ -52,6 +54,7 @@ struct Knowledge {
   Pose2 odometry_at_belief;
   bool have_belief = false;
   Eigen::Vector2d p_R_ball = Eigen::Vector2d::Zero();  // at the last accepted candidate
+  Eigen::Vector2d v_R_ball = Eigen::Vector2d::Zero();  // [m/s] its velocity then, in R
   Pose2 odometry_at_ball;
   double ball_R_time = -1e9;  // [s]
   Eigen::Vector2d p_R_goal = Eigen::Vector2d::Zero();  // the opponent goal, when last seen
@@ -73,8 +76,20 @@ void FillWorld(const Knowledge& k, const Pose2& odometry, double time, strategy:
                     ? std::max(0.0, time - static_cast<double>(k.belief.ball_last_seen_utime) * 1e-6)
                     : 1e9;
   // What vision saw, in R as the robot has moved since.
-  w->p_R_ball = CarryR(k.p_R_ball, k.odometry_at_ball, odometry);
   w->ball_R_age = time - k.ball_R_time;
+  // A rolling ball rolls on (for a second at most: it slows down). The
+  // tracker's velocity of a ball at rest is the walk's odometry error: not used.
+  const bool rolling = k.v_R_ball.norm() > 0.25;
+  const double roll_time = rolling ? std::clamp(w->ball_R_age, 0.0, 1.0) : 0.0;
+  w->p_R_ball = CarryR(k.p_R_ball + roll_time * k.v_R_ball, k.odometry_at_ball, odometry);
+  if (w->ball_R_age < 0.3) {
+    // Vision's own fresh sighting, through the pose now, is newer than the
+    // localization's ball filter (which smooths, and crawls after a jump).
+    const double c = std::cos(w->x_W.z()), s = std::sin(w->x_W.z());
+    w->p_W_ball = w->x_W.head<2>() + Eigen::Vector2d(c * w->p_R_ball.x() - s * w->p_R_ball.y(),
+                                                     s * w->p_R_ball.x() + c * w->p_R_ball.y());
+    w->ball_age = std::min(w->ball_age, w->ball_R_age);
+  }
   w->p_R_opponent_goal = CarryR(k.p_R_goal, k.odometry_at_goal, odometry);
   w->opponent_goal_age = time - k.goal_time;
   w->ball_seen = w->ball_R_age < 0.2;
@@ -141,6 +156,7 @@ int EngineMain(int argc, char** argv) {
   strategy::Player::Output decided;
   bool was_kicking = false;
   uchile_msgs::team_message_t team_message{};
+  uchile_msgs::strategy_status_t status{};
 
   platform::SensorReadings sensors;
   while (process.robot().Read(&sensors) == platform::RobotInterface::ReadStatus::kTick) {
@@ -158,6 +174,7 @@ int EngineMain(int argc, char** argv) {
       const double seen_at = static_cast<double>(p->utime) * 1e-6;
       if (p->ball.tracked && p->ball.frames_coasted == 0) {
         known.p_R_ball = Eigen::Vector2d(p->ball.x, p->ball.y);
+        known.v_R_ball = Eigen::Vector2d(p->ball.vx, p->ball.vy);
         known.odometry_at_ball = odometry_now;
         known.ball_R_time = seen_at;
       }
@@ -241,6 +258,21 @@ int EngineMain(int argc, char** argv) {
       strategy::FillTeamMessage(team, player_number, team_talk.sequence(), time, known.belief, decided,
                                 &team_message);
       runtime.Publish(process.channels().team_out, team_message);
+      if (!scripted) {
+        status.utime = sensors.utime;
+        status.role = static_cast<int8_t>(decided.role);
+        status.strategy_state = decided.strategy_state;
+        status.behaviour = static_cast<int8_t>(decided.behaviour);
+        status.activity = static_cast<int8_t>(player.behaviours().activity());
+        status.x = world.x_W.x();
+        status.y = world.x_W.y();
+        status.theta = world.x_W.z();
+        status.has_destination = player.behaviours().has_destination();
+        status.destination_x = player.behaviours().destination().x();
+        status.destination_y = player.behaviours().destination().y();
+        status.kicks = decided.kicks;
+        runtime.Publish(process.channels().strategy, status);
+      }
     }
     process.robot().EndTick();
   }

@@ -51,6 +51,21 @@ void BallEkf::Predict(const Pose2& u, double dt) {
 
 void BallEkf::Correct(std::span<const LandmarkObservation> landmarks, const BallObservation* ball,
                       std::span<const TeammateBall> teammates) {
+  if (ball) {
+    // Seen far from where the filter has it, frame after frame: the ball was
+    // picked up and put elsewhere (a referee, a throw-in); place it afresh
+    // rather than let the filter crawl over there.
+    const Pose2 robot = PoseOf(s_);
+    const double bearing = robot.theta + ball->azimuth;
+    const Eigen::Vector2d seen(robot.x + ball->distance * std::cos(bearing),
+                               robot.y + ball->distance * std::sin(bearing));
+    const bool far = ball_seen_ && (seen - s_.tail<2>()).norm() > params_.jump_distance;
+    far_frames_ = far ? far_frames_ + 1 : 0;
+    if (far_frames_ >= params_.jump_frames) {
+      ball_seen_ = false;
+      far_frames_ = 0;
+    }
+  }
   if (ball && !ball_seen_) {
     // The first sight places the ball (linearising at an arbitrary guess, possibly
     // the robot's own position, converges badly), with Table 1's spread.
@@ -150,6 +165,11 @@ void ReadParams(ParamReader& reader, BallEkf::Params* params) {
   reader.Read("teammate_age_noise", &params->teammate_age_noise);
   reader.Read("teammate_max_age", &params->teammate_max_age);
   reader.Read("max_teammates", &params->max_teammates);
+  reader.Read("jump_distance", &params->jump_distance);
+  reader.Read("jump_frames", &params->jump_frames);
+  if (!(params->jump_distance > 0) || params->jump_frames < 1) {
+    throw ConfigError(reader.Where("jump_distance") + ": jump_distance > 0 m and jump_frames >= 1 expected");
+  }
   if (params->ball_process_noise < 0 || params->teammate_age_noise < 0) {
     throw ConfigError(reader.Where("ball_process_noise") + ": noise must not be negative");
   }

@@ -43,6 +43,8 @@ class BallEkf {
     double teammate_age_noise = 0.1;    ///< [m^2/s] added to a teammate's covariance per second of age
     double teammate_max_age = 2.0;      ///< [s] older estimates are ignored
     int max_teammates = 3;
+    double jump_distance = 0.6;  ///< [m] own sightings this far from the estimate ...
+    int jump_frames = 3;         ///< ... this many frames running place the ball afresh (it was moved)
   };
 
   explicit BallEkf(const Params& params, const Pose2& start = {});
@@ -66,6 +68,7 @@ class BallEkf {
   State s_;
   Covariance P_;
   bool ball_seen_ = false;  // the first sight initialises the ball
+  int far_frames_ = 0;      // consecutive sightings far from the estimate
 };
 
 void ReadParams(ParamReader& reader, BallEkf::Params* params);

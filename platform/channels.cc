@@ -18,7 +18,8 @@ RobotChannels::RobotChannels(std::string_view name)
       percepts(robot + "/percepts"),
       localization(robot + "/localization"),
       team_out(robot + "/team_out"),
-      team_in(robot + "/team_in") {}
+      team_in(robot + "/team_in"),
+      strategy(robot + "/strategy") {}
 
 std::string RobotBusUrl(const std::string& base_url, int robot_index) {
   const std::string scheme = "udpm://";

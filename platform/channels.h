@@ -34,6 +34,7 @@ struct RobotChannels {
   std::string localization;   ///< localization_t, perceptual -> engine
   std::string team_out;       ///< team_message_t, engine -> relay
   std::string team_in;        ///< team_inbox_t, relay -> both processes
+  std::string strategy;       ///< strategy_status_t, engine -> logs and tools
 };
 
 /// The bus of robot `robot_index` (0..7: blue1..blue4, red1..red4) derived

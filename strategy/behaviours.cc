@@ -65,7 +65,8 @@ const char* Behaviours::ActivityName(Activity activity) {
 }
 
 Behaviours::Behaviours(const Params& params, const FieldSpec& field, std::vector<KickOption> kicks)
-    : params_(params), field_(field), kicks_(std::move(kicks)) {
+    : params_(params), field_(field), kicks_(std::move(kicks)),
+      arrive_distance_(params.arrive_distance), leave_distance_(params.leave_distance) {
   path_.reserve(static_cast<std::size_t>(params_.path_steps) + 1);
 }
 
@@ -126,10 +127,13 @@ PotentialField Behaviours::PositioningField(const WorldModel& world, Role role,
   f.points.push_back({p_W_ball, params_.ball_weight});
   const Eigen::Vector2d own_goal(-field_.length / 2, 0), opponent_goal(field_.length / 2, 0);
   switch (role) {
-    case Role::kDefender:  // the defensive line: between the own goal and the ball
-      f.segments.push_back(
-          {own_goal, own_goal + params_.defender_line_fraction * (p_W_ball - own_goal), params_.position_object_weight});
+    case Role::kDefender: {  // the defensive line: between the own goal and the ball, out of the area
+      const Eigen::Vector2d u = Unit(p_W_ball - own_goal, {1, 0});
+      const double out_of_area = field_.penalty_area_depth + params_.area_clearance;
+      const double length = std::max(out_of_area + 0.05, params_.defender_line_fraction * (p_W_ball - own_goal).norm());
+      f.segments.push_back({own_goal + out_of_area * u, own_goal + length * u, params_.position_object_weight});
       break;
+    }
     case Role::kSupportingAttacker: {  // the player balancer: behind the ball, on the other wing
       const double side = p_W_ball.y() >= 0 ? -1.0 : 1.0;
       const Eigen::Vector2d p(std::max(p_W_ball.x() - params_.support_behind, -field_.length / 2 + 1.0),
@@ -163,7 +167,10 @@ PotentialField Behaviours::ApproachField(const WorldModel& world, const Eigen::V
   if (avoid_area) AddOwnArea(&f);
   const Eigen::Vector2d u = Unit(p_W_target - p_W_ball, {1, 0}), n(-u.y(), u.x());
   const double b = params_.approach_distance;
-  f.points.push_back({p_W_ball - b * u, params_.goal_weight});
+  // The place behind the ball stays on the field (a ball at a line is played from inside).
+  const Eigen::Vector2d inside(field_.length / 2 - params_.line_clearance, field_.width / 2 - params_.line_clearance);
+  const Eigen::Vector2d behind = (p_W_ball - b * u).cwiseMax(-inside).cwiseMin(inside);
+  f.points.push_back({behind, params_.goal_weight});
   f.points.push_back({p_W_ball, params_.approach_ball_weight});
   f.segments.push_back({p_W_ball - b * u, p_W_ball - params_.approach_line_length * u, params_.approach_line_weight});
   f.segments.push_back({p_W_ball + 0.10 * u, p_W_ball + params_.approach_block_length * u,
@@ -189,15 +196,20 @@ Eigen::Vector2d Behaviours::Destination(const PotentialField& field, const Eigen
 bool Behaviours::GoToObjective(const WorldModel& world, const PotentialField& field,
                                const Eigen::Vector2d& p_W_face, MotionRequest* out) {
   const Eigen::Vector2d start = world.x_W.head<2>();
-  const Eigen::Vector2d destination = Destination(field, start);  // fills path_
+  // A line repels on both sides: a path that got out would go on out. Plans stay on the field.
+  const Eigen::Vector2d inside(field_.length / 2 - params_.line_clearance, field_.width / 2 - params_.line_clearance);
+  const auto on_field = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d(p.cwiseMax(-inside).cwiseMin(inside)); };
+  const Eigen::Vector2d destination = on_field(Destination(field, start));  // fills path_
+  destination_ = destination;
+  has_destination_ = true;
   const double to_go = (destination - start).norm();
-  arrived_ = to_go < (arrived_ ? params_.leave_distance : params_.arrive_distance);
+  arrived_ = to_go < (arrived_ ? leave_distance_ : arrive_distance_);
   // Head for the path a lookahead on (it bends round what repels).
   Eigen::Vector2d aim = destination;
   if (to_go > params_.lookahead) {
     for (const Eigen::Vector2d& p : path_) {
       if ((p - start).norm() >= params_.lookahead) {
-        aim = p;
+        aim = on_field(p);
         break;
       }
     }
@@ -229,7 +241,7 @@ bool Behaviours::GoToObjective(const WorldModel& world, const PotentialField& fi
 void Behaviours::BallTracking(const WorldModel& world, MotionRequest* out) const {
   const double r = field_.ball_radius;
   if (world.ball_R_age < params_.vision_ball_age) {
-    low_level::LookAt({world.p_R_ball.x(), world.p_R_ball.y(), r}, out);
+    low_level::LookAt({world.p_R_ball.x(), world.p_R_ball.y(), r}, out, params_.tracking_head_speed);
     return;
   }
   bool known = world.ball_age < kBallKnownAge;
@@ -269,9 +281,14 @@ void Behaviours::LocalizationHelp(const WorldModel& world, const TeamFrame& fram
   }
 }
 
-void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_target, bool avoid_area,
+void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_kick_target, bool avoid_area,
                                  MotionRequest* out) {
   const double now = world.time;
+  // A kick at the opponent goal aims at its back, not at its mouth: a ball on
+  // the goal line is then still played into the goal, not along the line.
+  const bool at_goal = (p_W_kick_target - Eigen::Vector2d(field_.length / 2, 0)).norm() < 1e-6;
+  const Eigen::Vector2d p_W_target =
+      at_goal ? Eigen::Vector2d(field_.length / 2 + field_.goal_depth / 2, 0) : p_W_kick_target;
   // Vision's ball, carried by odometry, stays better than the pose's for a
   // while (the heading is the least sure part of the pose near the ball);
   // only a fresh sighting is lined up on.
@@ -359,7 +376,6 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   // the kick that needs the least turn, its ball point onto vision's ball.
   // At the opponent goal, aim where vision sees it, when it does: near the
   // goal the pose's heading is the least sure of all (goals give azimuths only).
-  const bool at_goal = (p_W_target - Eigen::Vector2d(field_.length / 2, 0)).norm() < 1e-6;
   const Eigen::Vector2d target_R = at_goal && world.opponent_goal_age < params_.goal_sight_age
                                        ? world.p_R_opponent_goal
                                        : ToR(world.x_W, p_W_target);
@@ -480,6 +496,10 @@ void Behaviours::Run(const BehaviourCommand& command, const WorldModel& world, R
     started_ = command.behaviour != HighLevelBehaviour::kFieldSearchBall;  // the search starts itself
   }
   out->dribble = false;
+  // The goalie keeps closer to its place than a field player to its own.
+  const bool goalie_place = command.behaviour == HighLevelBehaviour::kGoaliePosition;
+  arrive_distance_ = goalie_place ? params_.goalie_arrive_distance : params_.arrive_distance;
+  leave_distance_ = goalie_place ? params_.goalie_leave_distance : params_.leave_distance;
   switch (command.behaviour) {
     case HighLevelBehaviour::kGoToBallAndKick:
       GoToBallAndKick(world, command.p_W_kick_target, role != Role::kGoalie, out);
@@ -520,6 +540,8 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(walk, "turn_gain", 0.0, 20.0, "1/s", &p->turn_gain);
   ReadInRange(walk, "arrive_distance", 0.0, 1.0, "m", &p->arrive_distance);
   ReadInRange(walk, "leave_distance", p->arrive_distance, 2.0, "m", &p->leave_distance);
+  ReadInRange(walk, "goalie_arrive_distance", 0.0, 1.0, "m", &p->goalie_arrive_distance);
+  ReadInRange(walk, "goalie_leave_distance", p->goalie_arrive_distance, 2.0, "m", &p->goalie_leave_distance);
   ReadInRange(walk, "face_travel_distance", 0.0, 10.0, "m", &p->face_travel_distance);
   ReadInRange(walk, "path_step", 0.005, 0.5, "m", &p->path_step);
   walk.Read("path_steps", &p->path_steps);
@@ -544,6 +566,8 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(fields, "approach_line_length", 0.05, 3.0, "m", &p->approach_line_length);
   ReadInRange(fields, "approach_block_length", 0.1, 5.0, "m", &p->approach_block_length);
   ReadInRange(fields, "defender_line_fraction", 0.0, 1.0, "", &p->defender_line_fraction);
+  ReadInRange(fields, "area_clearance", 0.0, 2.0, "m", &p->area_clearance);
+  ReadInRange(fields, "line_clearance", 0.0, 1.0, "m", &p->line_clearance);
   ReadInRange(fields, "support_behind", 0.0, 5.0, "m", &p->support_behind);
   ReadInRange(fields, "support_side", 0.0, 2.0, "m", &p->support_side);
   ReadInRange(fields, "attacker_line_length", 0.2, 3.0, "m", &p->attacker_line_length);
@@ -567,6 +591,7 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "push_width", 0.0, 0.5, "m", &p->push_width);
   ReadInRange(kick, "push_distance", 0.0, 0.5, "m", &p->push_distance);
   ReadInRange(kick, "vision_ball_age", 0.0, 5.0, "s", &p->vision_ball_age);
+  ReadInRange(kick, "tracking_head_speed", 0.05, 1.0, "", &p->tracking_head_speed);
   ReadInRange(kick, "goal_sight_age", 0.0, 10.0, "s", &p->goal_sight_age);
   ReadInRange(kick, "ball_memory", p->vision_ball_age, 10.0, "s", &p->ball_memory);
 

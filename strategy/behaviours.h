@@ -49,19 +49,21 @@ class Behaviours {
   struct Params {
     // Walking (GoToObjective).
     double max_forward = 0.30;    ///< [m/s]
-    double max_left = 0.15;       ///< [m/s]
+    double max_left = 0.19;       ///< [m/s]
     double max_turn = 1.6;        ///< [rad/s]
-    double position_gain = 1.5;   ///< [1/s] speed per metre to go
+    double position_gain = 2.5;   ///< [1/s] speed per metre to go
     double turn_gain = 2.0;       ///< [1/s] turn rate per radian to turn
     double arrive_distance = 0.08;  ///< [m] the objective is reached
     double leave_distance = 0.16;   ///< [m] ... and left again (hysteresis)
+    double goalie_arrive_distance = 0.05;  ///< [m] the same for Goalie Position
+    double goalie_leave_distance = 0.09;
     double face_travel_distance = 0.7;  ///< [m] farther than this, walk facing the way to go
     double path_step = 0.05;      ///< [m] force-focus step (§5.2)
     int path_steps = 40;          ///< steps evaluated per tick
     double lookahead = 0.25;      ///< [m] along the path: where the robot heads
 
     // Potential field weights (eq. 25; < 0 attracts). Lines per metre.
-    double border_weight = 0.04;         ///< the four boundary lines, repulsive
+    double border_weight = 0.15;         ///< the four boundary lines, repulsive
     double teammate_weight = 0.25;       ///< each teammate, repulsive
     double area_weight = 0.5;            ///< the own penalty area (field players), per m^2
     double ball_weight = -0.3;           ///< the ball, for positioning
@@ -75,7 +77,9 @@ class Behaviours {
     double approach_block_length = 0.8;    ///< [m] ahead of the ball toward the target
     double approach_detour = 0.35;         ///< [m] beside the ball: the way round for a robot in front
     double approach_detour_weight = -3.0;
-    double defender_line_fraction = 0.45;  ///< of the goal-ball line, from the goal
+    double defender_line_fraction = 0.45;  ///< of the goal-ball line, from the goal ...
+    double area_clearance = 0.25;          ///< [m] ... starting this far beyond the penalty area
+    double line_clearance = 0.15;          ///< [m] every place walked to stays this far inside the lines
     double support_behind = 0.9;           ///< [m] the supporting attacker's point behind the ball
     double support_side = 0.8;             ///< [m] ... on the other side of the field's axis
     double attacker_line_length = 0.8;     ///< [m] the attacker's line behind the ball
@@ -98,7 +102,8 @@ class Behaviours {
     double align_timeout = 5.0;     ///< [s] lining up longer than this: push the ball on instead
     double push_time = 4.0;         ///< [s] of pushing before lining up again
     double push_speed = 0.25;       ///< [m/s]
-    double vision_ball_age = 0.4;   ///< [s] older own sightings are not lined up on
+    double vision_ball_age = 0.4;   ///< [s] older own sightings are not lined up on (nor followed by the head)
+    double tracking_head_speed = 0.9;  ///< Ball Tracking: the head at this fraction of its speed limits
     double ball_memory = 2.0;       ///< [s] an own sighting this recent, carried by odometry, beats the pose's
     double goal_sight_age = 2.0;    ///< [s] a sighting of the opponent goal this recent aims kicks at it
 
@@ -157,7 +162,12 @@ class Behaviours {
   /// points: near an equilibrium the path steps back and forth).
   Eigen::Vector2d Destination(const PotentialField& field, const Eigen::Vector2d& start) const;
 
+  /// Starts a strategy tick: forgets the last tick's destination.
+  void NewTick() { has_destination_ = false; }
   Activity activity() const { return activity_; }
+  /// [m] in W: where GoToObjective's path ended up in this tick, if it ran.
+  bool has_destination() const { return has_destination_; }
+  const Eigen::Vector2d& destination() const { return destination_; }
   const Params& params() const { return params_; }
   /// The kick last lined up (or null).
   const KickOption* kick() const { return kick_; }
@@ -180,6 +190,9 @@ class Behaviours {
   Activity activity_ = Activity::kStanding;
   HighLevelBehaviour running_ = HighLevelBehaviour::kFieldSearchBall;
   bool arrived_ = false;
+  double arrive_distance_, leave_distance_;  // of the behaviour running
+  bool has_destination_ = false;
+  Eigen::Vector2d destination_ = Eigen::Vector2d::Zero();
   // Going to the ball.
   Stage stage_ = Stage::kApproach;
   double stage_since_ = 0;

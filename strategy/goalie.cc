@@ -127,7 +127,8 @@ void Goalie::Update(const WorldModel& world, Output* out) {
       break;
     case GoalieState::kDefendingBallSeen:
       c.behaviour = HighLevelBehaviour::kGoaliePosition;
-      c.p_W_target = DefendPoint(world.p_W_ball, params_.defend_distance);
+      // Where the ball will be a moment on: the goalie walks slower than a ball rolls.
+      c.p_W_target = DefendPoint(world.p_W_ball + params_.lead_time * world.v_W_ball, params_.defend_distance);
       break;
     case GoalieState::kDefendingBallNotSeen:
       c.behaviour = HighLevelBehaviour::kGoaliePosition;
@@ -159,6 +160,7 @@ void ReadParams(ParamReader& reader, Goalie::Params* params) {
   ReadInRange(reader, "closer_margin", 0.0, 3.0, "m", &params->closer_margin);
   ReadInRange(reader, "leave_area_goal_distance", 0.0, 5.4, "m", &params->leave_area_goal_distance);
   ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);
+  ReadInRange(reader, "lead_time", 0.0, 5.0, "s", &params->lead_time);
   ReadInRange(reader, "ball_known_age", 0.0, 60.0, "s", &params->ball_known_age);
   ReadInRange(reader, "teammate_timeout", 0.0, 60.0, "s", &params->teammate_timeout);
 }

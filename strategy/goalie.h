@@ -56,6 +56,7 @@ class Goalie {
     double leave_area_goal_distance =
         1.30;                ///< [m] out of the area: ball at most this far from the goal
     double look_time = 2.0;  ///< [s] looking to objective before searching ("about two seconds")
+    double lead_time = 0.5;  ///< [s] defending, ball seen: the line to where the ball will be this much later
     double ball_known_age = 3.0;    ///< [s] a sighting this old still counts as knowing the ball
     double teammate_timeout = 1.0;  ///< [s] older team messages are ignored
   };

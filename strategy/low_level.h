@@ -53,10 +53,12 @@ inline void MoveHead(const HeadAngles& angles, MotionRequest* r) {
   r->head.angles = angles;
 }
 
-/// "Look an Objective": the camera at `target_R` [m in R].
-inline void LookAt(const Eigen::Vector3d& target_R, MotionRequest* r) {
+/// "Look an Objective": the camera at `target_R` [m in R], the head at
+/// `speed_fraction` of its joints' speed limits.
+inline void LookAt(const Eigen::Vector3d& target_R, MotionRequest* r, double speed_fraction = 0.5) {
   r->head.kind = motion::HeadRequest::Kind::kLookAt;
   r->head.target_R = target_R;
+  r->head.speed_fraction = speed_fraction;
 }
 
 /// "Ellipse": the head scans on an ellipse (motion/head_control.h).

@@ -71,6 +71,7 @@ void Player::Baseline(const WorldModel& world, const TeamFrame& frame, Output* o
     out->going_to_ball = true;
   }
   p_W_aim_ = command.p_W_kick_target;
+  out->behaviour = command.behaviour;
   behaviours_.Run(command, world, Role::kNone, frame, &out->request);
 }
 
@@ -116,6 +117,7 @@ void Player::Play(WorldModel& world, const GameInfo& game, const TeamFrame& fram
     }
   }
   if (command.behaviour == HighLevelBehaviour::kGoToBallAndKick) p_W_aim_ = command.p_W_kick_target;
+  out->behaviour = command.behaviour;
   behaviours_.Run(command, world, role_, frame, &out->request);
 }
 
@@ -132,6 +134,7 @@ void Player::Update(WorldModel world, const GameInfo& game, const TeamFrame& fra
   }
   world.p_W_kick_target = p_W_kick_target_;
 
+  behaviours_.NewTick();
   out->request = motion::MotionRequest{};
   out->going_to_ball = false;
   const auto head_ahead = [&] { low_level::MoveHead({0.0, 0.0, 0.0}, &out->request); };

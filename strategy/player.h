@@ -79,6 +79,7 @@ class Player {
     Role role = Role::kNone;
     std::int8_t strategy_state = 0;  ///< the machine's state (GoalieState / FieldPlayerState value)
     bool going_to_ball = false;
+    HighLevelBehaviour behaviour = HighLevelBehaviour::kFieldSearchBall;  ///< while playing
     std::int16_t kicks = 0;          ///< kicks finished so far
     Eigen::Vector2d p_W_kick_target = Eigen::Vector2d::Zero();  ///< of the last kick
   };

@@ -21,6 +21,8 @@ if(TARGET uchile-match)
   uchile_add_process_test(integration.motion integration/motion_test.py LABELS motion integration TIMEOUT 300)
   uchile_add_process_test(integration.localization integration/localization_test.py
     LABELS localization integration TIMEOUT 900)
+  uchile_add_process_test(integration.strategy integration/strategy_test.py
+    LABELS strategy integration TIMEOUT 1200)
 endif()
 
 add_subdirectory(benchmark)

@@ -4,19 +4,21 @@
 
 walk:                       # "Go to an Objective"
   max_forward: 0.30         # m/s (the ERS-7 gait is stable to 0.38)
-  max_left: 0.15            # m/s
+  max_left: 0.19            # m/s (the gait's limit)
   max_turn: 1.6             # rad/s
-  position_gain: 1.5        # 1/s: speed per metre still to go
+  position_gain: 2.5        # 1/s: speed per metre still to go
   turn_gain: 2.0            # 1/s: turn rate per radian still to turn
   arrive_distance: 0.08     # m: the objective is reached ...
   leave_distance: 0.16      # m: ... and left again beyond this (no dithering)
+  goalie_arrive_distance: 0.05  # m: the same for the goalie's place on its line, ...
+  goalie_leave_distance: 0.09   # m: ... which it keeps closer
   face_travel_distance: 0.7 # m: farther away the robot faces the way it goes
   path_step: 0.05           # m: the force-focus step (§5.2)
   path_steps: 40            # force evaluations per tick
   lookahead: 0.25           # m along the path: where the robot heads
 
 fields:                     # Figures 14 and 15
-  border_weight: 0.04       # the four boundary lines
+  border_weight: 0.15       # the four boundary lines
   teammate_weight: 0.25     # each teammate
   area_weight: 0.5          # the own penalty area (field players)
   ball_weight: -0.3         # positioning: the ball
@@ -30,7 +32,9 @@ fields:                     # Figures 14 and 15
   approach_block_length: 0.8    # m
   approach_detour: 0.35         # m beside the ball: a robot on the target's side is drawn round ...
   approach_detour_weight: -3.0  # ... by this point
-  defender_line_fraction: 0.45  # the defender's line: this much of the way from the own goal to the ball
+  defender_line_fraction: 0.45  # the defender's line: this much of the way from the own goal to the ball,
+  area_clearance: 0.25          # m: starting this far beyond the penalty area (a defender in it is penalised)
+  line_clearance: 0.15          # m: every place walked to (the place behind the ball too) stays this far inside the lines
   support_behind: 0.9           # m: the supporting attacker's point behind the ball ...
   support_side: 0.8             # m: ... on the other wing
   attacker_line_length: 0.8     # m: the attacker's ball-goal line behind the ball
@@ -53,7 +57,8 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   align_timeout: 5.0        # s lining up without kicking: push the ball on instead
   push_time: 4.0            # s of pushing at most, then line up again
   push_speed: 0.25          # m/s
-  vision_ball_age: 0.4      # s: an own sighting older than this is not lined up on
+  vision_ball_age: 0.4      # s: an own sighting older than this is not lined up on (nor followed by the head)
+  tracking_head_speed: 0.9  # Ball Tracking moves the head at this fraction of its joints' speed limits
   ball_memory: 2.0          # s: an own sighting this recent (carried by odometry) beats the pose's ball
   goal_sight_age: 2.0       # s: kicks at the opponent goal aim where vision saw it this recently
 

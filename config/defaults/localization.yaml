@@ -9,5 +9,7 @@ ball_ekf:
   teammate_age_noise: 0.1     # m^2/s added to a teammate's covariance per second of age
   teammate_max_age: 2.0       # s, older teammate estimates are ignored
   max_teammates: 3
+  jump_distance: 0.6          # m: own sightings this far from the estimate ...
+  jump_frames: 3              # ... this many frames running place the ball afresh (it was picked up and moved)
 min_goal_distance: 1.5        # m: a goal seen nearer, or cut by the image border, is not used
 goal_distances: false         # false: a goal gives its azimuth only (a robot in front hides its foot)

@@ -28,6 +28,7 @@
 #include "uchile_msgs/team_message_t.hpp"
 #include "uchile_msgs/tick_ack_t.hpp"
 #include "uchile_msgs/tick_t.hpp"
+#include "uchile_msgs/strategy_status_t.hpp"
 #include "uchile_msgs/team_inbox_t.hpp"
 #include "uchile_msgs/tracked_ball_t.hpp"
 #include "uchile_msgs/vision_percepts_t.hpp"
@@ -271,6 +272,24 @@ team_message_t Sample<team_message_t>() {
 }
 
 template <>
+strategy_status_t Sample<strategy_status_t>() {
+  strategy_status_t m{};
+  m.utime = 123000;
+  m.role = team_message_t::ROLE_DEFENDER;
+  m.strategy_state = 1;
+  m.behaviour = 2;
+  m.activity = 1;
+  m.x = -1.2;
+  m.y = 0.4;
+  m.theta = 0.5;
+  m.has_destination = true;
+  m.destination_x = -1.6;
+  m.destination_y = 0.2;
+  m.kicks = 3;
+  return m;
+}
+
+template <>
 tick_t Sample<tick_t>() {
   tick_t m{};
   m.utime = 8000 * 9;
@@ -376,8 +395,8 @@ std::vector<uint8_t> Encode(const Msg& msg) {
 using WireTypes = ::testing::Types<body_pose_t, camera_frame_t, game_state_t, ground_truth_t,
                                    joint_command_t, joint_state_t, line_point_t, localization_t,
                                    object_percept_t, odometry_t, process_hello_t, sim_clock_t,
-                                   stamped_channel_t, team_inbox_t, team_message_t, tick_ack_t,
-                                   tick_t, tracked_ball_t, vision_percepts_t>;
+                                   stamped_channel_t, strategy_status_t, team_inbox_t, team_message_t,
+                                   tick_ack_t, tick_t, tracked_ball_t, vision_percepts_t>;
 
 template <typename... Ts>
 std::set<std::string> TypeNames(::testing::Types<Ts...>) {
@@ -451,7 +470,7 @@ TEST(WireTypes, HashesAreDistinct) {
       odometry_t::getHash(),       process_hello_t::getHash(),  sim_clock_t::getHash(),
       stamped_channel_t::getHash(), team_message_t::getHash(), tick_ack_t::getHash(),
       tick_t::getHash(),           tracked_ball_t::getHash(),   vision_percepts_t::getHash(),
-      team_inbox_t::getHash()};
+      team_inbox_t::getHash(),     strategy_status_t::getHash()};
   EXPECT_EQ(hashes.size(), TypeNames(WireTypes{}).size());
 }
 

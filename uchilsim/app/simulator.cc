@@ -105,6 +105,22 @@ void ReadParams(ParamReader& reader, SimulatorParams* params) {
       params->kidnaps.push_back(k);
     }
   }
+  if (reader.Has("ball_throws")) {
+    for (ParamReader* item : reader.Items("ball_throws")) {
+      SimulatorParams::BallThrow b;
+      item->Require("at", &b.at);
+      b.placed = item->Has("x") || item->Has("y");
+      if (b.placed) {
+        item->Require("x", &b.x);
+        item->Require("y", &b.y);
+      }
+      item->Read("vx", &b.vx);
+      item->Read("vy", &b.vy);
+      if (!(b.at >= 0)) throw ConfigError(item->Where("at") + ": must not be negative [s]");
+      if (!std::isfinite(b.x + b.y + b.vx + b.vy)) throw ConfigError(item->Where("x") + ": x, y, vx, vy must be numbers");
+      params->ball_throws.push_back(b);
+    }
+  }
   if (!(params->joint_position_noise >= 0) || !(params->accelerometer_noise >= 0)) {
     throw ConfigError(reader.source() + ": sensor noise must not be negative");
   }
@@ -391,6 +407,18 @@ struct Simulator::Impl {
     }
   }
 
+  /// The scenario's ball throws due at this tick.
+  void ThrowBall(int64_t utime, MatchResult* result) {
+    for (const SimulatorParams::BallThrow& b : params.ball_throws) {
+      const auto at = static_cast<int64_t>(std::llround(b.at * 1e6));
+      if (at > utime || at <= utime - kPeriodUs) continue;
+      const Eigen::Vector2d p = b.placed ? Eigen::Vector2d(b.x, b.y) : physics->ReadBall().p_WBall.head<2>();
+      physics->SetBallState(Eigen::Vector3d(p.x(), p.y(), field.ball_radius), Eigen::Vector3d(b.vx, b.vy, 0));
+      result->events.push_back(std::to_string(utime / 1000) + " ms: ball thrown in at (" + std::to_string(p.x()) +
+                               ", " + std::to_string(p.y()) + ")");
+    }
+  }
+
   /// The scenario's kidnaps due at this tick.
   void Kidnap(int64_t utime, MatchResult* result) {
     for (const SimulatorParams::Kidnap& k : params.kidnaps) {
@@ -487,6 +515,7 @@ MatchResult Simulator::Run(const std::function<void(const Progress&)>& on_progre
     }
     s.Judge(utime, &judged, &result);
     s.Kidnap(utime, &result);
+    s.ThrowBall(utime, &result);
     if (tick > 0) s.cameras->Collect(&s.frames, &s.exposed);
     s.snapshot.robots.resize(s.robots.size());  // the first snapshots come back empty
     s.snapshot.X_FBall = Eigen::Isometry3d::Identity();

@@ -40,6 +40,14 @@ struct SimulatorParams {
     double x = 0, y = 0, yaw = 0;  ///< [m, m, rad]; the file gives yaw_deg
   };
   std::vector<Kidnap> kidnaps;
+  /// The ball played by hand (tests of strategy with a moving ball): at `at`,
+  /// put at (x, y) in F if given (else where it lies), rolling with (vx, vy).
+  struct BallThrow {
+    double at = 0;  ///< [s] simulated
+    bool placed = false;  ///< x and y given
+    double x = 0, y = 0, vx = 0, vy = 0;  ///< [m, m, m/s, m/s]
+  };
+  std::vector<BallThrow> ball_throws;
 };
 void ReadParams(ParamReader& reader, SimulatorParams* params);
 
