@@ -32,6 +32,27 @@ TEST(BallEkfTest, ABallPerceptMovesTheBallNotTheRobot) {
   EXPECT_DOUBLE_EQ(ekf.pose().theta, robot.theta);
 }
 
+TEST(BallEkfTest, ABallPutElsewhereIsPlacedAfreshAfterAFewSightings) {
+  const Pose2 robot{0, 0, 0};
+  BallEkf ekf({}, robot);
+  const Eigen::Vector2d here(1.0, -0.5), there(1.2, 0.8);  // 1.3 m apart: picked up and put down
+  for (int k = 0; k < 60; ++k) {
+    const BallObservation seen = SeeBall(robot, here);
+    ekf.Predict({0, 0, 0}, 0.033);
+    ekf.Correct({}, &seen, {});
+  }
+  const BallObservation once = SeeBall(robot, there);  // one stray sighting moves it, but not there
+  ekf.Correct({}, &once, {});
+  EXPECT_GT((ekf.ball() - there).norm(), 0.6);
+  const BallObservation back = SeeBall(robot, here);
+  ekf.Correct({}, &back, {});
+  for (int k = 0; k < BallEkf::Params{}.jump_frames; ++k) {  // then sightings frame after frame
+    const BallObservation seen = SeeBall(robot, there);
+    ekf.Correct({}, &seen, {});
+  }
+  EXPECT_LT((ekf.ball() - there).norm(), 0.05) << ekf.ball().transpose();
+}
+
 TEST(BallEkfTest, TeammatesLocateABallTheRobotDoesNotSee) {
   BallEkf ekf({}, {0, 0, 0});
   std::mt19937_64 rng(3);

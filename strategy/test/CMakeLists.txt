@@ -3,3 +3,5 @@ uchile_add_test(goalie_test SOURCES goalie_test.cc LABELS strategy unit LIBS uch
 uchile_add_test(field_player_test SOURCES field_player_test.cc LABELS strategy unit LIBS uchile_strategy)
 uchile_add_test(roles_test SOURCES roles_test.cc LABELS strategy unit LIBS uchile_strategy)
 uchile_add_test(behaviours_test SOURCES behaviours_test.cc LABELS strategy unit LIBS uchile_strategy)
+uchile_add_test(low_level_test SOURCES low_level_test.cc LABELS strategy motion unit LIBS uchile_strategy)
+uchile_add_test(player_test SOURCES player_test.cc LABELS strategy unit LIBS uchile_strategy)
