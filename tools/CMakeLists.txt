@@ -24,4 +24,5 @@ set_tests_properties(mesh_generator.committed_meshes_match_the_generator PROPERT
 add_subdirectory(walk_tuner)
 add_subdirectory(vision_frames)
 add_subdirectory(localization_picture)
+add_subdirectory(field_picture)
 add_subdirectory(colour_trainer)
