@@ -87,7 +87,7 @@ class Behaviours {
     // Going to the ball and kicking.
     double near_distance = 0.35;    ///< [m] closer, the kick is lined up on vision's ball
     double align_cone = 0.45;       ///< [rad] behind the ball: robot-ball against ball-target
-    double kick_position_tolerance = 0.018;  ///< [m] ball from the kick's point, standing
+    double kick_position_tolerance = 0.030;  ///< [m] ball from the kick's point, standing
     double line_up_tolerance = 0.008;        ///< [m] ... walking: stop and check
     double kick_heading_tolerance = 0.12;    ///< [rad]
     double settle_time = 0.3;       ///< [s] standing before the last check (vision catches up)

@@ -45,7 +45,7 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   line_up_tolerance: 0.008  # m: walking, the ball this near the kick's point and ...
   heading_tolerance: 0.12   # rad: ... the kick this near the target's direction (wider at a near goal): stop and check
   settle_time: 0.3          # s standing still (stopping moves the robot), then ...
-  position_tolerance: 0.018 # m: ... go on if the ball is still this near the kick's point:
+  position_tolerance: 0.030 # m: ... go on if the ball is still this near the kick's point:
   goal_margin: 0.15         # m: at the goal the kick may aim anywhere in its mouth but this near a post
   aim_time: 0.6             # s looking at the target (the opponent goal as vision sees it), then kick if aimed
   align_gain: 2.5           # 1/s
