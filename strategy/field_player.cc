@@ -41,6 +41,20 @@ double FieldPlayer::BallCost(const Eigen::Vector3d& x_W, const Eigen::Vector2d& 
   return distance + params_.angle_weight * std::abs(bearing);
 }
 
+bool FieldPlayer::KeepsGoingToBall(const WorldModel& world, const BallKnowledge& ball) const {
+  // "Another player goes to ball": another player is closer and goes to play
+  // it (or is clearly closer). A farther player going too does not stop this
+  // one; it stops itself (decision 0009).
+  if (ball.lost) return false;
+  const double own = BallCost(world.x_W, ball.p_W_ball);
+  for (const TeammateInfo& t : world.teammates) {
+    if (t.message_age > params_.teammate_timeout || t.role == Role::kGoalie) continue;
+    const double cost = BallCost(t.x_W, ball.p_W_ball);
+    if (cost + params_.closer_margin <= own || (t.going_to_ball && cost < own)) return false;
+  }
+  return true;
+}
+
 bool FieldPlayer::CanGoToBall(const WorldModel& world, const BallKnowledge& ball) const {
   if (ball.lost) return false;
   const double own = BallCost(world.x_W, ball.p_W_ball);
@@ -97,7 +111,7 @@ void FieldPlayer::Update(const WorldModel& world, Output* out) {
       if (kicked) {
         p_W_kick_target_ = p_W_kick_target;
         Enter(FieldPlayerState::kLookingToObjective, Condition::kBallKicked, world.time);
-      } else if (!world.kicking && !CanGoToBall(world, ball)) {
+      } else if (!world.kicking && !KeepsGoingToBall(world, ball)) {
         Enter(FieldPlayerState::kPositioning, Condition::kAnotherPlayerGoesToBall, world.time);
       }
       break;

@@ -21,7 +21,8 @@
 //                   --can go to ball--> going to ball
 //                   --ball lost--> searching ball
 //   going to ball   --ball kicked--> looking to objective
-//                   --another player goes to ball (never during a kick)--> positioning
+//                   --another player goes to ball (a closer one goes, or one is
+//                     clearly closer; never during a kick)--> positioning
 //   looking to obj. --after short time--> searching ball
 // "Ball kicked" is anyone's kick, the goalie's too (§5.5.2).
 
@@ -72,6 +73,9 @@ class FieldPlayer {
 
   /// The condition "can go to ball" of §5.5.2 (exposed for tests).
   bool CanGoToBall(const WorldModel& world, const BallKnowledge& ball) const;
+  /// While going to the ball: false ("another player goes to ball") when a
+  /// closer field player goes too, or one is clearly (closer_margin) closer.
+  bool KeepsGoingToBall(const WorldModel& world, const BallKnowledge& ball) const;
   /// The distance measure of §5.1.2 from pose x_W (x, y, theta) to the ball:
   /// |ball - p| + angle_weight |bearing of the ball from the heading|.
   double BallCost(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_W_ball) const;

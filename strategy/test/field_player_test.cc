@@ -211,6 +211,18 @@ TEST_F(FieldPlayerTest, GoingToBallPositionsWhenAnotherPlayerGoesToBall) {
   EXPECT_EQ(LastCondition(), Condition::kAnotherPlayerGoesToBall);
 }
 
+TEST_F(FieldPlayerTest, GoingToBallGoesOnWhenOnlyAFartherPlayerGoesToo) {
+  Reach(S::kGoingToBall);
+  WorldModel w = Sees();
+  w.x_W = {0.6, 0, 0};                 // 0.4 m from the ball
+  w.teammates[1].x_W = {0.4, 0.1, 0};  // a field player slightly farther, going too
+  w.teammates[1].going_to_ball = true;
+  EXPECT_EQ(Step(w), S::kGoingToBall);
+  w.teammates[1].x_W = {0.7, 0.0, 0};  // now slightly closer, and going: this one stops
+  EXPECT_EQ(Step(w), S::kPositioning);
+  EXPECT_EQ(LastCondition(), Condition::kAnotherPlayerGoesToBall);
+}
+
 TEST_F(FieldPlayerTest, AnotherPlayerGoingCannotInterruptAKick) {
   Reach(S::kGoingToBall);
   WorldModel w = Sees(1, 0.2);
