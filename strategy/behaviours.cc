@@ -300,10 +300,8 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   const double distance = ball_R.norm();
   const Eigen::Vector2d robot_to_ball = ball_W - world.x_W.head<2>();
   const double behind = std::acos(std::clamp(Unit(robot_to_ball, u).dot(u), -1.0, 1.0));
-  // Far from the target the ball is pushed on (walked into, the robot facing
-  // the target, the ball before its chest); near it, it is kicked.
+  // Pushing the ball on: walking into it, facing the target, the ball before the chest.
   const double target_heading = Heading(p_W_target - ball_W);
-  const bool far = (p_W_target - ball_W).norm() > params_.shoot_distance;
   const bool pushable = std::abs(Wrap(target_heading - world.x_W.z())) < params_.push_cone &&
                         std::abs(ball_R.y()) < params_.push_width && ball_R.x() > 0 && ball_R.x() < 0.35;
   auto enter = [&](Stage s) {
@@ -325,7 +323,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
     case Stage::kLineUp:
       if (distance > params_.near_distance + 0.15 && stage_ != Stage::kAim) {
         enter(Stage::kApproach);
-      } else if ((far && pushable) || now - stage_since_ > params_.align_timeout) {
+      } else if (now - stage_since_ > params_.align_timeout) {
         enter(Stage::kPush);
       }
       break;
@@ -363,15 +361,6 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
       break;
   }
 
-  if (far) {  // lining up to push: facing the target, the ball before the chest
-    low_level::Walk({Clamp(params_.align_gain * (ball_R.x() - params_.push_distance), params_.align_max_speed),
-                     Clamp(params_.align_gain * ball_R.y(), params_.align_max_speed),
-                     Clamp(params_.turn_gain * Wrap(target_heading - world.x_W.z()), 1.0)},
-                    out);
-    low_level::LookAt({ball_R.x(), ball_R.y(), field_.ball_radius}, out);
-    activity_ = Activity::kLiningUp;
-    return;
-  }
   // Lining up (§5.3.1 "Kick": the best kick to bring the ball to the objective):
   // the kick that needs the least turn, its ball point onto vision's ball.
   // At the opponent goal, aim where vision sees it, when it does: near the
@@ -586,10 +575,8 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "align_timeout", 0.0, 60.0, "s", &p->align_timeout);
   ReadInRange(kick, "push_time", 0.0, 60.0, "s", &p->push_time);
   ReadInRange(kick, "push_speed", 0.0, 1.0, "m/s", &p->push_speed);
-  ReadInRange(kick, "shoot_distance", 0.0, 10.0, "m", &p->shoot_distance);
   ReadInRange(kick, "push_cone", 0.0, 3.2, "rad", &p->push_cone);
   ReadInRange(kick, "push_width", 0.0, 0.5, "m", &p->push_width);
-  ReadInRange(kick, "push_distance", 0.0, 0.5, "m", &p->push_distance);
   ReadInRange(kick, "vision_ball_age", 0.0, 5.0, "s", &p->vision_ball_age);
   ReadInRange(kick, "tracking_head_speed", 0.05, 1.0, "", &p->tracking_head_speed);
   ReadInRange(kick, "goal_sight_age", 0.0, 10.0, "s", &p->goal_sight_age);

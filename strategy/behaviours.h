@@ -95,10 +95,8 @@ class Behaviours {
     double goal_margin = 0.15;      ///< [m] a kick at the goal may aim anywhere in its mouth but this near a post
     double align_gain = 2.5;        ///< [1/s] speed per metre of ball offset
     double align_max_speed = 0.12;  ///< [m/s]
-    double shoot_distance = 1.3;    ///< [m] the ball farther from the target than this is pushed on, nearer kicked
     double push_cone = 0.35;        ///< [rad] pushing: the robot faces the ball's way to the target this well
     double push_width = 0.05;       ///< [m] ... and has the ball this near its middle
-    double push_distance = 0.20;    ///< [m] lining up to push: the ball this far ahead
     double align_timeout = 5.0;     ///< [s] lining up longer than this: push the ball on instead
     double push_time = 4.0;         ///< [s] of pushing before lining up again
     double push_speed = 0.25;       ///< [m/s]

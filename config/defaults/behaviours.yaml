@@ -50,10 +50,8 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   aim_time: 0.6             # s looking at the target (the opponent goal as vision sees it), then kick if aimed
   align_gain: 2.5           # 1/s
   align_max_speed: 0.12     # m/s
-  shoot_distance: 10.0      # m: a ball farther from the target is pushed on (walked into), nearer it is kicked
-  push_cone: 0.35           # rad: pushing, the robot faces the ball's way to the target this well ...
+  push_cone: 0.35           # rad: pushing goes on while the robot faces the ball's way to the target this well ...
   push_width: 0.05          # m: ... with the ball this near the middle of its chest
-  push_distance: 0.20       # m: lining up to push, the ball this far ahead
   align_timeout: 5.0        # s lining up without kicking: push the ball on instead
   push_time: 4.0            # s of pushing at most, then line up again
   push_speed: 0.25          # m/s

@@ -64,17 +64,15 @@ TEST(BehavioursTest, ShippedParametersRead) {
   EXPECT_DOUBLE_EQ(p.search_point_b.x(), 0.9);
 }
 
-// From anywhere around the ball the approach ends behind it, never having
-// walked through it: far from the target pushing it on, facing the target;
-// near the target with the kick lined up and asked for, aimed at the target.
-TEST(BehavioursTest, GoToBallAndKickReachesTheBallFromEverySide) {
+// From anywhere around the ball the approach ends with the kick lined up and
+// asked for, aimed at the target, never having walked through the ball.
+TEST(BehavioursTest, GoToBallAndKickReachesAKickFromEverySide) {
   const FieldSpec field = Field();
   const Behaviours::Params params = ShippedParams();
   const Eigen::Vector2d target(field.length / 2, 0);
   int reached = 0, starts = 0;
   for (const Eigen::Vector2d& ball : {Eigen::Vector2d(0, 0), Eigen::Vector2d(-1.5, -1.2), Eigen::Vector2d(1.6, 0.5),
                                       Eigen::Vector2d(2.0, -0.6)}) {
-    const bool far = (target - ball).norm() > params.shoot_distance;
     for (int a = 0; a < 12; ++a) {
       const double angle = a * std::numbers::pi / 6;
       Behaviours behaviours(params, field, Kicks());
@@ -89,7 +87,7 @@ TEST(BehavioursTest, GoToBallAndKickReachesTheBallFromEverySide) {
       for (int i = 0; i < 30 * 125 && !done; ++i) {
         robot.See();
         behaviours.GoToBallAndKick(robot.world, target, true, &r);
-        done = r.body == MotionRequest::Body::kKick || behaviours.activity() == Behaviours::Activity::kPushing;
+        done = r.body == MotionRequest::Body::kKick;
         robot.Move(r, 0.008);
         closest = std::min(closest, (robot.world.x_W.head<2>() - ball).norm());
       }
@@ -101,17 +99,10 @@ TEST(BehavioursTest, GoToBallAndKickReachesTheBallFromEverySide) {
       ++reached;
       const Eigen::Vector2d to_target = target - ball;
       const double target_heading = std::atan2(to_target.y(), to_target.x());
-      if (far) {
-        EXPECT_EQ(behaviours.activity(), Behaviours::Activity::kPushing) << where;
-        EXPECT_LT(std::abs(std::remainder(robot.world.x_W.z() - target_heading, 2 * std::numbers::pi)),
-                  params.push_cone)
-            << where;
-      } else {
-        ASSERT_EQ(r.body, MotionRequest::Body::kKick) << where;
-        const double way = robot.world.x_W.z() + behaviours.kick()->direction;
-        EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), 0.15) << where;
-        EXPECT_LT((robot.world.p_R_ball - behaviours.kick()->ball_R).norm(), params.kick_position_tolerance) << where;
-      }
+      ASSERT_EQ(r.body, MotionRequest::Body::kKick) << where;
+      const double way = robot.world.x_W.z() + behaviours.kick()->direction;
+      EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), 0.15) << where;
+      EXPECT_LT((robot.world.p_R_ball - behaviours.kick()->ball_R).norm(), params.kick_position_tolerance) << where;
     }
   }
   EXPECT_EQ(reached, starts);
