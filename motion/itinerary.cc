@@ -41,8 +41,14 @@ int Itinerary::frames() const {
 
 Itinerary LoadItinerary(const fs::path& file, const RobotModel& model) {
   ParamReader reader = ParamReader::FromFile(file);
-  Itinerary itinerary;
+  Itinerary itinerary = ReadItinerary(reader, model);
   itinerary.source = file.string();
+  return itinerary;
+}
+
+Itinerary ReadItinerary(ParamReader& reader, const RobotModel& model) {
+  Itinerary itinerary;
+  itinerary.source = reader.source();
   reader.Require("name", &itinerary.name);
   if (itinerary.name.empty()) throw ConfigError(reader.Where("name") + ": must not be empty");
   std::string kind;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/config.h"
 #include "common/robot_model.h"
 #include "motion/microinstruction.h"
 
@@ -51,6 +52,9 @@ struct Itinerary {
 /// (an unknown joint, an angle beyond its limits, frames < 1, a keyframe of the
 /// wrong length, a kick without ball position, ...).
 Itinerary LoadItinerary(const std::filesystem::path& file, const RobotModel& model);
+/// The same from a reader (a file's, or inline YAML such as a learning
+/// client's kick: uchilsim/learn); checks every key (Finish) and throws likewise.
+Itinerary ReadItinerary(ParamReader& reader, const RobotModel& model);
 
 /// Every *.yaml itinerary in a folder (config/motions/<model>), by name.
 class ItineraryLibrary {

@@ -35,3 +35,16 @@ add_executable(itinerary-tuner trial/itinerary_tuner_main.cc)
 target_link_libraries(itinerary-tuner PRIVATE uchile_sim_itinerary_rig uchile_warnings)
 set_target_properties(itinerary-tuner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_subdirectory(trial/test)
+
+# learn: the learning interface on TCP (docs/learning-protocol.md): sessions
+# (one simulator instance per client), the server and uchilsim-learn.
+add_library(uchile_sim_learn learn/learning_session.cc learn/learning_server.cc)
+target_include_directories(uchile_sim_learn PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uchile_sim_learn PUBLIC uchile_sim_itinerary_rig uchile_sim_motion_trial PRIVATE uchile_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(uchile_sim_learn PUBLIC Threads::Threads)
+add_executable(uchilsim-learn learn/learn_main.cc)
+target_compile_definitions(uchilsim-learn PRIVATE UCHILE_SOURCE_ROOT="${UCHILE_SOURCE_ROOT}")
+target_link_libraries(uchilsim-learn PRIVATE uchile_sim_learn uchile_warnings)
+set_target_properties(uchilsim-learn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_subdirectory(learn/test)

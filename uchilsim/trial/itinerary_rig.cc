@@ -34,6 +34,8 @@ ItineraryRig::ItineraryRig(const RigSetup& setup, const motion::Itinerary& stand
   trial_setup.root = setup.root;
   trial_setup.model = setup.model;
   trial_setup.ground = TrialSetup::Ground::kOpenCarpet;
+  trial_setup.physics = setup_.physics;
+  trial_setup.robot_mass_scale = setup_.robot_mass_scale;
   trial_setup.posture = StandPosture();
   Trial trial(trial_setup);
   for (int frame = 0; frame < 60; ++frame) {
@@ -74,6 +76,8 @@ KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed,
   trial_setup.root = setup_.root;
   trial_setup.model = setup_.model;
   trial_setup.ground = TrialSetup::Ground::kOpenCarpet;
+  trial_setup.physics = setup_.physics;
+  trial_setup.robot_mass_scale = setup_.robot_mass_scale;
   trial_setup.posture = StandPosture();
   trial_setup.x = x;
   trial_setup.y = y;
@@ -120,6 +124,8 @@ KickResult ItineraryRig::Kick(const motion::Itinerary& kick, std::uint64_t seed,
 KickResult ItineraryRig::EngineKick(const motion::Itinerary& kick, double x, double y, double yaw,
                                     double timeout, KickResult result) {
   MotionTrial rig(setup_.root, setup_.model);
+  rig.setup().physics = setup_.physics;
+  rig.setup().robot_mass_scale = setup_.robot_mass_scale;
   rig.setup().x = x;
   rig.setup().y = y;
   rig.setup().yaw = yaw;
@@ -171,6 +177,8 @@ Eigen::Vector2d ItineraryRig::BallAfter(const motion::Itinerary& itinerary,
   trial_setup.root = setup_.root;
   trial_setup.model = setup_.model;
   trial_setup.ground = TrialSetup::Ground::kOpenCarpet;
+  trial_setup.physics = setup_.physics;
+  trial_setup.robot_mass_scale = setup_.robot_mass_scale;
   trial_setup.posture = StandPosture();
   trial_setup.x = x;
   trial_setup.y = y;
@@ -210,6 +218,8 @@ GetUpResult ItineraryRig::GetUp(const motion::Itinerary& get_up, std::uint64_t s
   trial_setup.root = setup_.root;
   trial_setup.model = setup_.model;
   trial_setup.ground = TrialSetup::Ground::kOpenCarpet;
+  trial_setup.physics = setup_.physics;
+  trial_setup.robot_mass_scale = setup_.robot_mass_scale;
   trial_setup.posture = StandPosture();
   Trial trial(trial_setup);
 

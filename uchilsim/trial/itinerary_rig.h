@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "motion/itinerary.h"
@@ -40,6 +41,10 @@ struct RigSetup {
   /// the engine's and the crouch carries the body about 20 mm less far forward
   /// in the engine, so a kick tuned so misses there).
   bool from_walk_stand = true;
+  /// The physics instead of config/<...>/physics.yaml, and the robot's mass
+  /// scale (TrialSetup): the learning interface's adapted simulator.
+  std::optional<PhysicsParams> physics;
+  double robot_mass_scale = 1.0;
 };
 
 struct KickResult {

@@ -34,12 +34,19 @@ Trial::Trial(const TrialSetup& setup)
     : config_(fs::path(setup.root) / "config", "", setup.scenario),
       model_(RobotModel::Load(fs::path(setup.root) / "models", setup.model)) {
   const FieldSpec field = FieldSpec::Load(fs::path(setup.root) / "models/field/field_2005.yaml");
-  physics_ = std::make_unique<PhysicsWorld>(LoadParams<PhysicsParams>(config_, "physics", nullptr));
+  physics_ = std::make_unique<PhysicsWorld>(setup.physics ? *setup.physics
+                                                           : LoadParams<PhysicsParams>(config_, "physics", nullptr));
   physics_->AddStatic(setup.ground == TrialSetup::Ground::kField2005 ? BuildFieldDescription(field) : OpenCarpet());
   // Without a ball asked for, it waits where no robot goes: behind a goal.
   const Eigen::Vector2d ball = setup.ball.value_or(Eigen::Vector2d(field.length / 2 + 0.28, field.width / 2 + 0.18));
   physics_->AddBall(BuildBallDescription(field), Eigen::Vector3d(ball.x(), ball.y(), field.ball_radius));
-  robot_ = physics_->AddRobot(LoadUrdf(model_.description), "blue1", Eigen::Isometry3d::Identity(), setup.posture);
+  if (!(setup.robot_mass_scale > 0)) throw ConfigError("TrialSetup: robot_mass_scale must be > 0");
+  Description robot = LoadUrdf(model_.description);
+  for (Link& link : robot.links) {
+    link.inertial.mass *= setup.robot_mass_scale;
+    link.inertial.I_Cm *= setup.robot_mass_scale;
+  }
+  robot_ = physics_->AddRobot(robot, "blue1", Eigen::Isometry3d::Identity(), setup.posture);
   physics_->SetRobotPoseOnCarpet(robot_, setup.x, setup.y, setup.yaw, setup.posture);
   physics_->ReadRobot(robot_, &sensors_);
 }

@@ -34,6 +34,12 @@ struct TrialSetup {
   /// The 2005 field (goals, beacons, a 6 x 4 m carpet), or an open carpet of
   /// 200 x 200 m with the same friction and nothing on it: long walks.
   enum class Ground { kField2005, kOpenCarpet } ground = Ground::kField2005;
+  /// The physics instead of config/<...>/physics.yaml (the learning
+  /// interface's adapted simulator); checked by ValidatePhysicsParams.
+  std::optional<PhysicsParams> physics;
+  /// Every link's mass and inertia of the robot multiplied by this (> 0): the
+  /// learning interface's mass parameter (1 keeps the URDF's).
+  double robot_mass_scale = 1.0;
 };
 
 class Trial {

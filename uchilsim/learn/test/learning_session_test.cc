@@ -1,0 +1,133 @@
+// LearningSession: the learning interface's requests answered in-process
+// (no socket): errors naming the field, atomic set_params, and a trial that
+// gives the same measures twice for one seed and one set of parameters.
+#include "uchilsim/learn/learning_session.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace uchile::sim {
+namespace {
+
+class LearningSessionTest : public ::testing::Test {
+ protected:
+  LearningSession session_{UCHILE_SOURCE_ROOT, "ERS-7", LearningLimits{}};
+  YAML::Node Ask(const std::string& line) {
+    const std::string reply = session_.Handle(line, [] { return false; });
+    EXPECT_EQ(reply.find('\n'), std::string::npos) << "one reply, one line";
+    return YAML::Load(reply);
+  }
+  static std::string Field(const YAML::Node& reply) { return reply["error"]["field"].as<std::string>(); }
+  static std::string Code(const YAML::Node& reply) { return reply["error"]["code"].as<std::string>(); }
+};
+
+TEST_F(LearningSessionTest, HelloTellsTheProtocolAndRefusesAnotherVersion) {
+  const YAML::Node ok = Ask(R"({"op": "hello", "id": 7, "version": 1})");
+  EXPECT_TRUE(ok["ok"].as<bool>());
+  EXPECT_EQ(ok["id"].as<int>(), 7);
+  EXPECT_EQ(ok["protocol"].as<int>(), kLearningProtocolVersion);
+  const YAML::Node bad = Ask(R"({"op": "hello", "version": 2})");
+  EXPECT_FALSE(bad["ok"].as<bool>());
+  EXPECT_EQ(Field(bad), "version");
+}
+
+TEST_F(LearningSessionTest, MalformedRequestsNameWhatIsWrong) {
+  EXPECT_EQ(Field(Ask("{not json")), "request");
+  EXPECT_EQ(Field(Ask("[1, 2]")), "request");
+  EXPECT_EQ(Field(Ask(R"({"id": 1})")), "op");
+  EXPECT_EQ(Code(Ask(R"({"op": "fly"})")), "unknown_op");
+  EXPECT_EQ(Field(Ask(R"({"op": "trial", "colour": 1})")), "colour");
+  EXPECT_EQ(Field(Ask(R"({"op": "trial", "seconds": "ten"})")), "seconds");
+  EXPECT_EQ(Field(Ask(R"({"op": "trial", "command": [0.1, 0]})")), "command");
+  EXPECT_EQ(Code(Ask(std::string(70000, ' ') + "{}")), "too_large");
+}
+
+TEST_F(LearningSessionTest, OutOfRangeValuesNameTheirField) {
+  YAML::Node r = Ask(R"({"op": "trial", "seconds": 1e6})");
+  EXPECT_EQ(Code(r), "out_of_range");
+  EXPECT_EQ(Field(r), "seconds");
+  EXPECT_EQ(Field(Ask(R"({"op": "trial", "command": [0.1, 0, 99]})")), "command[2]");
+  EXPECT_EQ(Field(Ask(R"({"op": "trial", "kind": "swim"})")), "kind");
+  r = Ask(R"({"op": "set_params", "physics": {"friction": {"paw_carpet": -1}}})");
+  EXPECT_EQ(Code(r), "out_of_range");
+  EXPECT_EQ(Field(r), "physics.friction.paw_carpet");
+  r = Ask(R"({"op": "set_params", "gait": {"shape_factor": 3}})");
+  EXPECT_EQ(Field(r), "gait.shape_factor");
+  r = Ask(R"({"op": "set_params", "gait": {"front": {"lift_heigth": 0.01}}})");
+  EXPECT_EQ(Code(r), "malformed");
+  EXPECT_EQ(Field(r), "gait.front.lift_heigth");
+  EXPECT_EQ(Field(Ask(R"({"op": "set_params", "robot": {"mass_scale": 0}})")), "robot.mass_scale");
+  EXPECT_EQ(Field(Ask(R"({"op": "set_params", "kick_name": "../gaits/ers7"})")), "kick_name");
+  EXPECT_EQ(Field(Ask(R"({"op": "reset", "placement": "nowhere"})")), "placement");
+  EXPECT_EQ(Field(Ask(R"({"op": "reset", "placement": {"x": 500}})")), "placement.x");
+  EXPECT_EQ(Code(Ask(R"({"op": "trial", "cameras": true})")), "unsupported");
+}
+
+TEST_F(LearningSessionTest, SetParamsCommitsAllOrNothingAndGetParamsReadsThemBack) {
+  YAML::Node r = Ask(R"({"op": "set_params", "physics": {"friction": {"paw_carpet": 0.8}},
+                         "gait": {"ground_speed": -5}})");
+  EXPECT_FALSE(r["ok"].as<bool>());
+  r = Ask(R"({"op": "get_params", "which": ["physics"]})");
+  EXPECT_DOUBLE_EQ(r["physics"]["friction"]["paw_carpet"].as<double>(), 1.0) << "nothing committed";
+  EXPECT_FALSE(r["gait"].IsDefined());
+  r = Ask(R"({"op": "set_params", "physics": {"friction": {"paw_carpet": 0.8}}, "robot": {"mass_scale": 1.1},
+              "gait": {"front": {"lift_height": 0.02}}, "kick_name": "kick_left_side"})");
+  ASSERT_TRUE(r["ok"].as<bool>()) << r;
+  r = Ask(R"({"op": "get_params"})");
+  EXPECT_DOUBLE_EQ(r["physics"]["friction"]["paw_carpet"].as<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(r["physics"]["friction"]["ball_carpet"].as<double>(), 0.6) << "the rest kept";
+  EXPECT_DOUBLE_EQ(r["robot"]["mass_scale"].as<double>(), 1.1);
+  EXPECT_DOUBLE_EQ(r["gait"]["front"]["lift_height"].as<double>(), 0.02);
+  EXPECT_EQ(r["gait"]["front"]["operation_point"].size(), 3u);
+  EXPECT_EQ(r["kick"]["name"].as<std::string>(), "kick_left_side");
+  ASSERT_TRUE(Ask(R"({"op": "reset_params"})")["ok"].as<bool>());
+  EXPECT_DOUBLE_EQ(Ask(R"({"op": "get_params"})")["physics"]["friction"]["paw_carpet"].as<double>(), 1.0);
+}
+
+TEST_F(LearningSessionTest, SavedPlacementsAreResetTo) {
+  ASSERT_TRUE(Ask(R"({"op": "save_placement", "name": "a", "placement": {"x": 1, "y": -2, "yaw": 0.5}})")["ok"]
+                  .as<bool>());
+  const YAML::Node r = Ask(R"({"op": "reset", "placement": "a"})");
+  EXPECT_DOUBLE_EQ(r["placement"]["y"].as<double>(), -2);
+  EXPECT_DOUBLE_EQ(Ask(R"({"op": "reset"})")["placement"]["x"].as<double>(), 0) << "no placement: the origin";
+}
+
+TEST_F(LearningSessionTest, AWalkTrialWithOneSeedGivesTheSameMeasuresTwice) {
+  const std::string trial = R"({"op": "trial", "kind": "walk", "seconds": 2, "command": [0.3, 0, 0], "seed": 11})";
+  YAML::Node a = Ask(trial), b = Ask(trial);
+  ASSERT_TRUE(a["ok"].as<bool>()) << a;
+  for (const char* key : {"distance", "distance_left", "heading_drift", "energy", "min_up_z"}) {
+    EXPECT_EQ(a["measures"][key].as<double>(), b["measures"][key].as<double>()) << key;
+  }
+  EXPECT_GT(a["measures"]["forward_speed"].as<double>(), 0.1) << "the shipped gait walks forward";
+  EXPECT_FALSE(a["measures"]["fell"].as<bool>());
+  const YAML::Node c = Ask(R"({"op": "trial", "seconds": 2, "command": [0.3, 0, 0], "seed": 12})");
+  EXPECT_NE(a["measures"]["distance"].as<double>(), c["measures"]["distance"].as<double>())
+      << "another seed, another start";
+}
+
+TEST_F(LearningSessionTest, AKickTrialMovesTheBallTheSameTwice) {
+  const std::string trial = R"({"op": "trial", "kind": "kick", "seed": 3, "timeout": 4})";
+  YAML::Node a = Ask(trial), b = Ask(trial);
+  ASSERT_TRUE(a["ok"].as<bool>()) << a;
+  EXPECT_GT(a["measures"]["ball_distance"].as<double>(), 0.3);
+  EXPECT_EQ(a["measures"]["ball_distance"].as<double>(), b["measures"]["ball_distance"].as<double>());
+}
+
+TEST_F(LearningSessionTest, ACancelledTrialLeavesNoReply) {
+  const std::string reply =
+      session_.Handle(R"({"op": "trial", "seconds": 30, "command": [0.3, 0, 0]})", [] { return true; });
+  EXPECT_TRUE(reply.empty());
+}
+
+TEST(JsonWriterTest, WritesNestedValuesWithCommasAndEscapes) {
+  JsonWriter out;
+  out.BeginMap().Key("a").Value(1.5).Key("b").BeginList().Value(true).Value("x\"y").Null().EndList();
+  out.Key("c").Value(YAML::Load("{n: 3, s: abc, q: '4', l: [1, 2]}")).EndMap();
+  EXPECT_EQ(out.str(), R"({"a":1.5,"b":[true,"x\"y",null],"c":{"n":3,"s":"abc","q":"4","l":[1,2]}})");
+}
+
+}  // namespace
+}  // namespace uchile::sim
