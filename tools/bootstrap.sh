@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # tools/bootstrap.sh: install every Debian 12 package UChile Legged needs to
-# build, run and test. A fast no-op when they are all present (one dpkg query).
+# build, run and test, then the pinned Python packages of tools/requirements.txt
+# (the learning tools). A fast no-op when they are all present (one dpkg query,
+# one Python import check).
 #
 #   tools/bootstrap.sh            install what is missing (uses sudo when not root)
 #   tools/bootstrap.sh --list     print the package list and exit
@@ -30,16 +32,41 @@ case "${1:-}" in
   *) echo "bootstrap: unknown option '$1' (see --help)" >&2; exit 2 ;;
 esac
 
+# The pinned Python packages: present with the pinned versions, or installed with pip.
+python_ok() {
+  python3 - "$(dirname "$0")/requirements.txt" <<'PY' 2>/dev/null
+import sys
+from importlib.metadata import version
+for line in open(sys.argv[1]):
+    line = line.split("#")[0].strip()
+    if line:
+        name, pinned = line.split("==")
+        if version(name) != pinned:
+            sys.exit(1)
+PY
+}
+python_packages() {
+  python_ok && return 0
+  if [ "${1:-}" = --check ]; then
+    echo "bootstrap: missing or other versions of the Python packages in tools/requirements.txt" >&2
+    return 1
+  fi
+  echo "bootstrap: pip install -r tools/requirements.txt" >&2
+  python3 -m pip install -q -r "$(dirname "$0")/requirements.txt"
+}
+
 installed=$(dpkg-query -W -f='${Package} ${db:Status-Status}\n' "${PACKAGES[@]}" 2>/dev/null | awk '$2 == "installed" {print $1}' || true)
 missing=()
 for package in "${PACKAGES[@]}"; do
   grep -qx "$package" <<<"$installed" || missing+=("$package")
 done
 if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+  python_packages "${1:-}"
+  exit $?
 fi
 if [ "${1:-}" = --check ]; then
   echo "bootstrap: missing packages: ${missing[*]}" >&2
+  python_packages --check || true
   exit 1
 fi
 
@@ -49,3 +76,4 @@ sudo=()
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -q
 "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+python_packages
