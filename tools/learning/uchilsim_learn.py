@@ -153,6 +153,21 @@ class LocalPool:
         self.server.close()
 
 
+def init_ray(num_cpus, ray_address=None, binary=None):
+    """Ray, once per process: a local instance with `num_cpus` CPUs (nothing outside this
+    machine), or the cluster at `ray_address` ("auto", "ray://HOST:10001")."""
+    import ray
+
+    if ray.is_initialized():
+        return
+    if ray_address:
+        ray.init(address=ray_address, runtime_env={"py_modules": [os.path.join(HERE, "uchilsim_learn.py")]})
+    else:
+        # Its workers import this module and find the server through the environment.
+        ray.init(num_cpus=num_cpus, include_dashboard=False, logging_level="ERROR", _node_ip_address="127.0.0.1",
+                 runtime_env={"env_vars": {"PYTHONPATH": HERE, "UCHILSIM_LEARN": binary or default_binary()}})
+
+
 class RayPool:
     """`workers` Ray actors, one simulator each. ray_address None: a local Ray
     instance started here (no cluster set-up); "auto" or "ray://HOST:10001": a cluster."""
@@ -161,12 +176,7 @@ class RayPool:
         import ray
 
         self.ray = ray
-        if not ray.is_initialized():
-            if ray_address:
-                ray.init(address=ray_address)
-            else:
-                ray.init(num_cpus=workers, include_dashboard=False, logging_level="ERROR",
-                         _node_ip_address="127.0.0.1", configure_logging=False)
+        init_ray(workers, ray_address, binary)
 
         @ray.remote(num_cpus=1)
         class SimulatorActor:

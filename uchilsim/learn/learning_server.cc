@@ -3,12 +3,16 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
+#include <new>
 #include <cstring>
-#include <thread>
 
 #include "common/config.h"
 
@@ -61,38 +65,65 @@ LearningServer::LearningServer(const LearningServerOptions& options) : options_(
   socklen_t length = sizeof address;
   ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&address), &length);
   port_ = ntohs(address.sin_port);
+  void* shared = ::mmap(nullptr, sizeof(Counters), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (shared == MAP_FAILED) throw ConfigError(std::string("mmap: ") + std::strerror(errno));
+  counters_ = new (shared) Counters();
 }
 
 LearningServer::~LearningServer() {
-  stop_ = true;
-  std::unique_lock lock(mutex_);
-  idle_.wait(lock, [&] { return active_ == 0; });  // client threads hold `this`
+  for (const int pid : children_) ::kill(pid, SIGTERM);
+  for (const int pid : children_) ::waitpid(pid, nullptr, 0);
   if (listen_fd_ >= 0) ::close(listen_fd_);
+  if (counters_) ::munmap(counters_, sizeof(Counters));
+}
+
+void LearningServer::Reap() {
+  for (auto it = children_.begin(); it != children_.end();) {
+    if (::waitpid(*it, nullptr, WNOHANG) == *it) {
+      --counters_->active;
+      it = children_.erase(it);
+    } else {
+      ++it;
+    }
+  }
 }
 
 void LearningServer::Run() {
+  const pid_t server = ::getpid();
   while (!stop_) {
+    Reap();
     pollfd p{listen_fd_, POLLIN, 0};
-    if (::poll(&p, 1, 200) <= 0) continue;
+    if (::poll(&p, 1, 100) <= 0) continue;
     const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
     if (fd < 0) continue;
-    if (active_ >= options_.max_clients) {
-      ++refused_;
+    Reap();
+    if (counters_->active >= options_.max_clients) {
+      ++counters_->refused;
       SendLine(fd, ErrorReply(YAML::Node(), {"busy", "connection",
                                              "all " + std::to_string(options_.max_clients) +
                                                  " simulator instances are in use; try again later"}));
       ::close(fd);
       continue;
     }
-    ++active_;
-    ++served_;
-    std::thread([this, fd] {
+    ++counters_->active;
+    ++counters_->served;
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      // The session's process: dies with the server, serves one client, exits.
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (::getppid() != server) ::_exit(0);
+      ::close(listen_fd_);
+      children_.clear();
       Serve(fd);
       ::close(fd);
-      std::lock_guard lock(mutex_);
-      --active_;
-      idle_.notify_all();
-    }).detach();
+      ::_exit(0);
+    }
+    ::close(fd);
+    if (pid < 0) {
+      --counters_->active;
+      continue;
+    }
+    children_.push_back(pid);
   }
 }
 
@@ -106,8 +137,8 @@ void LearningServer::Serve(int fd) {
   }
   const auto cancelled = [&] { return stop_.load() || HungUp(fd); };
   const auto status = [&](JsonWriter& out) {
-    out.Key("sessions").Value(active_.load()).Key("max_sessions").Value(options_.max_clients);
-    out.Key("sessions_served").Value(served_.load()).Key("refused").Value(refused_.load());
+    out.Key("sessions").Value(counters_->active.load()).Key("max_sessions").Value(options_.max_clients);
+    out.Key("sessions_served").Value(counters_->served.load()).Key("refused").Value(counters_->refused.load());
   };
   const std::size_t limit = options_.limits.max_request_bytes;
   std::string buffer;

@@ -1,22 +1,23 @@
 #pragma once
 // LearningServer: UCHILSIM's learning interface on TCP (docs/learning-protocol.md).
 // Binds `address:port` (127.0.0.1 by default: loopback only), accepts up to
-// `max_clients` clients at once, each served on a thread of its own with its
-// own simulator instance (a LearningSession); one more is refused with a
-// `busy` error reply and closed. Requests and replies are JSON objects, one
+// `max_clients` clients at once, each served by a process of its own (forked
+// per connection) with its own simulator instance (a LearningSession): ODE's
+// worlds are not safe to step from several threads of one process, and a
+// session that fails cannot take the others down. One more client is refused
+// with a `busy` error reply and closed. Requests and replies are JSON objects, one
 // per line. A line longer than the limit is answered with `too_large` and
 // skipped up to its newline; the server keeps serving. A client that hangs up
-// (even mid-trial) ends its session: the trial is abandoned, the thread and
-// the simulator go with it.
+// (even mid-trial) ends its session: the trial is abandoned and the session's
+// process exits (the server reaps it). Session processes die with the server.
 //
 // Errors: the constructor throws ConfigError if the address cannot be bound.
 
 #include <atomic>
-#include <condition_variable>
 #include <cstdint>
 #include <filesystem>
-#include <mutex>
 #include <string>
+#include <vector>
 
 #include "uchilsim/learn/learning_session.h"
 
@@ -47,11 +48,15 @@ class LearningServer {
   LearningServerOptions options_;
   int listen_fd_ = -1;
   int port_ = 0;
+  void Reap();
   std::atomic<bool> stop_{false};
-  std::atomic<int> active_{0};
-  std::atomic<std::int64_t> served_{0}, refused_{0};
-  std::mutex mutex_;
-  std::condition_variable idle_;
+  /// Counters shared with the session processes (an anonymous shared mapping).
+  struct Counters {
+    std::atomic<int> active{0};
+    std::atomic<std::int64_t> served{0}, refused{0};
+  };
+  Counters* counters_ = nullptr;
+  std::vector<int> children_;  // session process ids (the server process only)
 };
 
 }  // namespace uchile::sim
