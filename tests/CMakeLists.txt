@@ -22,6 +22,22 @@ if(TARGET uchile-match)
   uchile_add_process_test(integration.localization integration/localization_test.py
     LABELS localization integration TIMEOUT 900)
 endif()
+# The learning interface (uchilsim-learn) and the learning tools (tools/learning).
+if(TARGET uchilsim-learn)
+  uchile_add_process_test(integration.learning_protocol integration/learning_protocol_test.py
+    LABELS sim integration TIMEOUT 300)
+  uchile_add_process_test(integration.learning_tools integration/learning_tools_test.py
+    LABELS tools integration TIMEOUT 400)
+  # The issue-9 figures at full size: minutes (ctest -L slow -R learning_results).
+  uchile_add_process_test(integration.learning_results integration/learning_results_test.py
+    LABELS tools regression slow TIMEOUT 3600)
+  # Trial throughput, 2 Ray workers against 1 in the same run (prints JSON; no timed assertion).
+  add_test(NAME benchmark.learning_parallel
+           COMMAND ${Python3_EXECUTABLE} ${UCHILE_SOURCE_ROOT}/tools/learning/bench_parallel.py
+                   --backend ray --workers 2 --trials 4 --rounds 1 --seconds 1)
+  set_tests_properties(benchmark.learning_parallel PROPERTIES LABELS "tools;benchmark" TIMEOUT 300
+    ENVIRONMENT "UCHILSIM_LEARN=${CMAKE_BINARY_DIR}/bin/uchilsim-learn;PYTHONDONTWRITEBYTECODE=1")
+endif()
 
 add_subdirectory(benchmark)
 add_subdirectory(vision)
