@@ -54,7 +54,7 @@ def main(argv=None):
     p.add_argument("--json", default=None)
     args = p.parse_args(argv)
     if args.backend == "ray":  # one Ray instance for both measurements, room for every worker
-        L.init_ray(args.workers, args.ray_address)
+        L.init_ray(1 + args.workers, args.ray_address)  # both pools' actors stay up: 1 + N CPUs reserved
     load_before = os.getloadavg()
     runs = interleaved(args.backend, args.workers, args.trials, args.rounds, args.seconds, args.ray_address)
     one, many = runs[1], runs[args.workers]

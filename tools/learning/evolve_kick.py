@@ -8,7 +8,8 @@ the left one's, the head's pan is not searched), as offsets from the shipped
 kick, in units of --scale degrees. Each candidate kicks on --seeds seeds (the
 rig jitters the robot and the ball); the fitness is minus the mean ball
 distance along the kick's own direction (d cos(error)). A candidate whose
-angles leave the joint limits is refused by the server and scores 0.
+angles would leave the joint limits is clamped to them (get_params joint_limits);
+one the server refuses all the same scores 0.
 
   tools/learning/evolve_kick.py --kick kick_forward_head --trials 200 --out /tmp/kick.yaml --json /tmp/kick.json
 """
@@ -30,7 +31,7 @@ MIRRORS = {"front_right_rotator": "front_left_rotator", "front_right_abductor": 
            "rear_right_abductor": "rear_left_abductor", "rear_right_knee": "rear_left_knee"}
 
 
-def vector_to_kick(x, base, keyframes, scale):
+def vector_to_kick(x, base, keyframes, scale, limits=None):
     kick = json.loads(json.dumps(base))
     joints = kick["joints"]
     k = 0
@@ -38,7 +39,11 @@ def vector_to_kick(x, base, keyframes, scale):
         values = kick["keyframes"][row]
         for name in SEARCHED:
             if name in joints:
-                values[1 + joints.index(name)] = round(values[1 + joints.index(name)] + scale * x[k], 1)
+                value = values[1 + joints.index(name)] + scale * x[k]
+                if limits:  # within the joint's limits (the file's angles are checked against them)
+                    lo, hi = limits[name]
+                    value = min(hi - 0.05, max(lo + 0.05, value))
+                values[1 + joints.index(name)] = round(value, 1)
             k += 1
         values[0] = max(1, int(round(values[0] * (1 + 0.5 * math.tanh(x[k])))))
         k += 1
@@ -116,7 +121,8 @@ def main(argv=None):
         probe = L.LocalServer(1)
         c = probe.client()
         c.request("set_params", kick_name=args.kick)
-        shipped = c.request("get_params", which=["kick"])["kick"]
+        got = c.request("get_params", which=["kick", "joint_limits"])
+        shipped, limits = got["kick"], got["joint_limits"]
         c.close()
         probe.close()
         dims = args.keyframes * (len(SEARCHED) + 1)
@@ -129,7 +135,7 @@ def main(argv=None):
         trials, generation, best, history = 0, 0, None, []
         while trials + args.popsize * args.seeds <= args.trials:
             xs = es.ask()
-            kicks = [vector_to_kick(x, shipped, args.keyframes, args.scale) for x in xs]
+            kicks = [vector_to_kick(x, shipped, args.keyframes, args.scale, limits) for x in xs]
             jobs = [j for k in kicks for j in kick_jobs(k, seeds, args.timeout)]
             results = pool.map(jobs)
             scores = [score(results[i * args.seeds:(i + 1) * args.seeds]) for i in range(len(xs))]

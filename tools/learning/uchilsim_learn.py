@@ -192,7 +192,8 @@ class RayPool:
                 self.server.close()
 
         self.workers = workers
-        self.actors = [SimulatorActor.remote(binary, root) for _ in range(workers)]
+        # The server's path as the driver sees it: every node has the tree at the same path.
+        self.actors = [SimulatorActor.remote(binary or default_binary(), root) for _ in range(workers)]
         ray.get([a.run_job.remote({"trial": {"kind": "walk", "seconds": 0.008}}) for a in self.actors])
 
     def map(self, jobs):

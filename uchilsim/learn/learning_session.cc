@@ -339,14 +339,14 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
     out.Key("max_request_bytes").Value(static_cast<std::int64_t>(limits_.max_request_bytes)).EndMap();
   } else if (op == "get_params") {
     OnlyKeys(request, {"which"});
-    std::set<std::string> which = {"physics", "robot", "gait", "kick", "placement"};
+    std::set<std::string> which = {"physics", "robot", "gait", "kick", "placement", "joint_limits"};
     if (request["which"].IsDefined()) {
       if (!request["which"].IsSequence()) Fail("malformed", "which", "expected a list of names");
       std::set<std::string> asked;
       for (std::size_t i = 0; i < request["which"].size(); ++i) {
         const std::string name = request["which"][i].IsScalar() ? request["which"][i].Scalar() : "";
         if (!which.contains(name)) {
-          Fail("malformed", "which[" + std::to_string(i) + "]", "one of physics, robot, gait, kick, placement");
+          Fail("malformed", "which[" + std::to_string(i) + "]", "one of physics, robot, gait, kick, placement, joint_limits");
         }
         asked.insert(name);
       }
@@ -356,6 +356,15 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
     if (which.contains("robot")) out.Key("robot").BeginMap().Key("mass_scale").Value(mass_scale_).EndMap();
     if (which.contains("gait")) out.Key("gait").Value(gait_);
     if (which.contains("kick")) out.Key("kick").Value(kick_);
+    if (which.contains("joint_limits")) {  // the model's, [deg] as kick keyframes are written
+      out.Key("joint_limits").BeginMap();
+      for (std::size_t j = 0; j < kNumMotionJoints; ++j) {
+        const JointLimits& limits = model_.joints.values[j];
+        out.Key(std::string(JointName(static_cast<Joint>(j)))).BeginList();
+        out.Value(limits.min_position * 180 / M_PI).Value(limits.max_position * 180 / M_PI).EndList();
+      }
+      out.EndMap();
+    }
     if (which.contains("placement")) {
       out.Key("placement").BeginMap().Key("x").Value(placement_.x).Key("y").Value(placement_.y);
       out.Key("yaw").Value(placement_.yaw).EndMap();
