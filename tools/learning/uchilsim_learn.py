@@ -156,6 +156,8 @@ class LocalPool:
 def init_ray(num_cpus, ray_address=None, binary=None):
     """Ray, once per process: a local instance with `num_cpus` CPUs (nothing outside this
     machine), or the cluster at `ray_address` ("auto", "ray://HOST:10001")."""
+    # A loaded machine starts Ray slowly: more time than the default for its processes to come up.
+    os.environ.setdefault("RAY_raylet_start_wait_time_s", "180")
     import ray
 
     if ray.is_initialized():
