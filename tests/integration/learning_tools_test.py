@@ -51,10 +51,11 @@ def kick_evolution_runs_and_scores_the_shipped_kick_alike():
 def one_back_to_reality_iteration_reports_the_gap():
     with tempfile.TemporaryDirectory() as tmp:
         evolved = os.path.join(tmp, "evolve.json")
-        # The shipped gait stands in for the evolved one (a short run).
+        # The shipped gait as it walks at its fastest command stands in for the evolved one (a short run).
+        import evolve_gait
         with L.LocalServer(1) as s:
             c = s.client()
-            gait = c.request("get_params", which=["gait"])["gait"]
+            gait = evolve_gait.shipped_start(c.request("get_params", which=["gait"])["gait"])
         json.dump({"evolved_gait": gait}, open(evolved, "w"))
         summary, real = os.path.join(tmp, "b2r.json"), os.path.join(tmp, "real.json")
         out = tool("back_to_reality.py", "--gait-json", evolved, "--iterations", "1", "--adapt-generations", "1",
@@ -62,7 +63,8 @@ def one_back_to_reality_iteration_reports_the_gap():
                    "--write-real", real)
         s = json.load(open(summary))
         check("gap_before" in s and "gap_after" in s and len(s["history"]) == 1, out)
-        check(len(json.load(open(real))["measures"]) == 7, "six real measures and the new gait's")
+        check(len(json.load(open(real))["measures"]) == 7,
+              f"six real measures and the new gait's: {len(json.load(open(real))['measures'])}; {out}")
         check("hidden" in out, "says plainly that reality is a hidden UCHILSIM instance")
 
 
