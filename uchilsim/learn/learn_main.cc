@@ -13,7 +13,8 @@
 
 namespace {
 
-const char* kUsage = R"USAGE(uchilsim-learn: UCHILSIM's learning interface on TCP (docs/learning-protocol.md).
+const char* kUsage =
+    R"USAGE(uchilsim-learn: UCHILSIM's learning interface on TCP (docs/learning-protocol.md).
 
 Usage: uchilsim-learn [options]
   --address IP        IPv4 address to listen on (default 127.0.0.1: loopback only)
@@ -48,8 +49,8 @@ int Main(int argc, char** argv) {
       char* end = nullptr;
       const long n = std::strtol(text.c_str(), &end, 10);
       if (end == text.c_str() || *end != '\0' || n < lo || n > hi) {
-        throw uchile::ConfigError(arg + ": expected a whole number in [" + std::to_string(lo) + ", " +
-                                  std::to_string(hi) + "], got '" + text + "'");
+        throw uchile::ConfigError(arg + ": expected a whole number in [" + std::to_string(lo) +
+                                  ", " + std::to_string(hi) + "], got '" + text + "'");
       }
       return n;
     };
@@ -72,7 +73,8 @@ int Main(int argc, char** argv) {
       throw uchile::ConfigError(arg + ": unknown option (see --help)");
     }
   }
-  // A session is made per client; make one now so a bad tree fails at start, not at the first client.
+  // A session is made per client; make one now so a bad tree fails at start, not at the first
+  // client.
   uchile::sim::LearningSession probe(options.root, options.model, options.limits);
   uchile::sim::LearningServer server(options);
   g_server = &server;

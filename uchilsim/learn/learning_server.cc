@@ -11,8 +11,8 @@
 
 #include <cerrno>
 #include <csignal>
-#include <new>
 #include <cstring>
+#include <new>
 
 #include "common/config.h"
 
@@ -65,7 +65,8 @@ LearningServer::LearningServer(const LearningServerOptions& options) : options_(
   socklen_t length = sizeof address;
   ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&address), &length);
   port_ = ntohs(address.sin_port);
-  void* shared = ::mmap(nullptr, sizeof(Counters), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  void* shared =
+      ::mmap(nullptr, sizeof(Counters), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (shared == MAP_FAILED) throw ConfigError(std::string("mmap: ") + std::strerror(errno));
   counters_ = new (shared) Counters();
 }
@@ -99,9 +100,10 @@ void LearningServer::Run() {
     Reap();
     if (counters_->active >= options_.max_clients) {
       ++counters_->refused;
-      SendLine(fd, ErrorReply(YAML::Node(), {"busy", "connection",
-                                             "all " + std::to_string(options_.max_clients) +
-                                                 " simulator instances are in use; try again later"}));
+      SendLine(fd,
+               ErrorReply(YAML::Node(), {"busy", "connection",
+                                         "all " + std::to_string(options_.max_clients) +
+                                             " simulator instances are in use; try again later"}));
       ::close(fd);
       continue;
     }
@@ -137,8 +139,14 @@ void LearningServer::Serve(int fd) {
   }
   const auto cancelled = [&] { return stop_.load() || HungUp(fd); };
   const auto status = [&](JsonWriter& out) {
-    out.Key("sessions").Value(counters_->active.load()).Key("max_sessions").Value(options_.max_clients);
-    out.Key("sessions_served").Value(counters_->served.load()).Key("refused").Value(counters_->refused.load());
+    out.Key("sessions")
+        .Value(counters_->active.load())
+        .Key("max_sessions")
+        .Value(options_.max_clients);
+    out.Key("sessions_served")
+        .Value(counters_->served.load())
+        .Key("refused")
+        .Value(counters_->refused.load());
   };
   const std::size_t limit = options_.limits.max_request_bytes;
   std::string buffer;

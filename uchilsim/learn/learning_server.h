@@ -25,9 +25,9 @@ namespace uchile::sim {
 
 struct LearningServerOptions {
   std::string address = "127.0.0.1";  ///< an IPv4 address to bind (loopback by default)
-  int port = 0;                        ///< 0: any free port (port() tells which)
-  int max_clients = 4;                 ///< simulator instances at once
-  std::filesystem::path root = ".";    ///< the source tree: models/ and config/
+  int port = 0;                       ///< 0: any free port (port() tells which)
+  int max_clients = 4;                ///< simulator instances at once
+  std::filesystem::path root = ".";   ///< the source tree: models/ and config/
   std::string model = "ERS-7";
   LearningLimits limits;
 };

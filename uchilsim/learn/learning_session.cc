@@ -131,7 +131,12 @@ JsonWriter& JsonWriter::Value(const YAML::Node& node) {
 std::string ErrorReply(const YAML::Node& id, const RequestError& error) {
   JsonWriter out;
   out.BeginMap().Key("id").Value(id).Key("ok").Value(false).Key("error").BeginMap();
-  out.Key("code").Value(error.code).Key("field").Value(error.field).Key("message").Value(error.message);
+  out.Key("code")
+      .Value(error.code)
+      .Key("field")
+      .Value(error.field)
+      .Key("message")
+      .Value(error.message);
   out.EndMap().EndMap();
   return out.str();
 }
@@ -140,12 +145,14 @@ namespace {
 
 struct Cancelled {};
 
-[[noreturn]] void Fail(const std::string& code, const std::string& field, const std::string& message) {
+[[noreturn]] void Fail(const std::string& code, const std::string& field,
+                       const std::string& message) {
   throw RequestError{code, field, message};
 }
 
 /// Every key of `request` must be one of `allowed` (plus op and id).
-void OnlyKeys(const YAML::Node& request, const std::set<std::string>& allowed, const std::string& prefix = "") {
+void OnlyKeys(const YAML::Node& request, const std::set<std::string>& allowed,
+              const std::string& prefix = "") {
   for (const auto& item : request) {
     const std::string key = item.first.Scalar();
     if (prefix.empty() && (key == "op" || key == "id")) continue;
@@ -165,8 +172,9 @@ double Number(const YAML::Node& map, const std::string& key, double fallback, do
     Fail("malformed", field, "expected a number");
   }
   if (!std::isfinite(value) || value < lo || value > hi) {
-    Fail("out_of_range", field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                                    node.Scalar());
+    Fail("out_of_range", field,
+         "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+             node.Scalar());
   }
   return value;
 }
@@ -174,7 +182,8 @@ double Number(const YAML::Node& map, const std::string& key, double fallback, do
 bool Bool(const YAML::Node& map, const std::string& key, bool fallback, const std::string& field) {
   const YAML::Node node = map[key];
   if (!node.IsDefined() || node.IsNull()) return fallback;
-  if (node.IsScalar() && node.Tag() != "!" && (node.Scalar() == "true" || node.Scalar() == "false")) {
+  if (node.IsScalar() && node.Tag() != "!" &&
+      (node.Scalar() == "true" || node.Scalar() == "false")) {
     return node.Scalar() == "true";
   }
   Fail("malformed", field, "expected true or false");
@@ -249,7 +258,8 @@ motion::Gait ParseGait(const YAML::Node& tree, const std::string& source) {
   return gait;
 }
 
-motion::Itinerary ParseKick(const YAML::Node& tree, const RobotModel& model, const std::string& source) {
+motion::Itinerary ParseKick(const YAML::Node& tree, const RobotModel& model,
+                            const std::string& source) {
   try {
     ParamReader reader = ParamReader::FromString(ToYaml(tree), source);
     motion::Itinerary kick = motion::ReadItinerary(reader, model);
@@ -272,8 +282,12 @@ YAML::Node LoadTree(const fs::path& file) {
 
 // ---- the session ----
 
-LearningSession::LearningSession(const fs::path& root, const std::string& model, const LearningLimits& limits)
-    : root_(root), model_name_(model), model_(RobotModel::Load(root / "models", model)), limits_(limits) {
+LearningSession::LearningSession(const fs::path& root, const std::string& model,
+                                 const LearningLimits& limits)
+    : root_(root),
+      model_name_(model),
+      model_(RobotModel::Load(root / "models", model)),
+      limits_(limits) {
   const ConfigPath config(root / "config", "", "");
   const auto physics_file = config.Find("physics");
   shipped_physics_.reset(physics_file ? LoadTree(*physics_file) : YAML::Node(YAML::NodeType::Map));
@@ -289,7 +303,8 @@ void LearningSession::ResetParams() {
   physics_.reset(YAML::Clone(shipped_physics_));
   gait_.reset(YAML::Clone(shipped_gait_));
   kick_name_ = "kick_forward_head";
-  kick_.reset(LoadTree(root_ / "config/motions" / ModelFolder(model_name_) / (kick_name_ + ".yaml")));
+  kick_.reset(
+      LoadTree(root_ / "config/motions" / ModelFolder(model_name_) / (kick_name_ + ".yaml")));
   mass_scale_ = 1.0;
 }
 
@@ -298,7 +313,8 @@ std::string LearningSession::Handle(const std::string& line, const std::function
   YAML::Node id;
   try {
     if (line.size() > limits_.max_request_bytes) {
-      Fail("too_large", "request", "longer than " + std::to_string(limits_.max_request_bytes) + " bytes");
+      Fail("too_large", "request",
+           "longer than " + std::to_string(limits_.max_request_bytes) + " bytes");
     }
     YAML::Node request;
     try {
@@ -336,7 +352,9 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
     out.Key("model").Value(model_name_);
     out.Key("limits").BeginMap().Key("max_walk_seconds").Value(limits_.max_walk_seconds);
     out.Key("max_kick_timeout").Value(limits_.max_kick_timeout);
-    out.Key("max_request_bytes").Value(static_cast<std::int64_t>(limits_.max_request_bytes)).EndMap();
+    out.Key("max_request_bytes")
+        .Value(static_cast<std::int64_t>(limits_.max_request_bytes))
+        .EndMap();
   } else if (op == "get_params") {
     OnlyKeys(request, {"which"});
     std::set<std::string> which = {"physics", "robot", "gait", "kick", "placement", "joint_limits"};
@@ -346,14 +364,16 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
       for (std::size_t i = 0; i < request["which"].size(); ++i) {
         const std::string name = request["which"][i].IsScalar() ? request["which"][i].Scalar() : "";
         if (!which.contains(name)) {
-          Fail("malformed", "which[" + std::to_string(i) + "]", "one of physics, robot, gait, kick, placement, joint_limits");
+          Fail("malformed", "which[" + std::to_string(i) + "]",
+               "one of physics, robot, gait, kick, placement, joint_limits");
         }
         asked.insert(name);
       }
       which = asked;
     }
     if (which.contains("physics")) out.Key("physics").Value(physics_);
-    if (which.contains("robot")) out.Key("robot").BeginMap().Key("mass_scale").Value(mass_scale_).EndMap();
+    if (which.contains("robot"))
+      out.Key("robot").BeginMap().Key("mass_scale").Value(mass_scale_).EndMap();
     if (which.contains("gait")) out.Key("gait").Value(gait_);
     if (which.contains("kick")) out.Key("kick").Value(kick_);
     if (which.contains("joint_limits")) {  // the model's, [deg] as kick keyframes are written
@@ -361,7 +381,9 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
       for (std::size_t j = 0; j < kNumMotionJoints; ++j) {
         const JointLimits& limits = model_.joints.values[j];
         out.Key(std::string(JointName(static_cast<Joint>(j)))).BeginList();
-        out.Value(limits.min_position * 180 / M_PI).Value(limits.max_position * 180 / M_PI).EndList();
+        out.Value(limits.min_position * 180 / M_PI)
+            .Value(limits.max_position * 180 / M_PI)
+            .EndList();
       }
       out.EndMap();
     }
@@ -379,7 +401,8 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
     OnlyKeys(request, {"name", "placement"});
     const std::string name = String(request, "name", "", "name");
     if (name.empty()) Fail("malformed", "name", "required: the placement's name");
-    if (saved_.size() >= 64 && !saved_.contains(name)) Fail("out_of_range", "name", "at most 64 saved placements");
+    if (saved_.size() >= 64 && !saved_.contains(name))
+      Fail("out_of_range", "name", "at most 64 saved placements");
     saved_[name] = ReadPlacement(request["placement"], "placement");
   } else if (op == "reset") {
     OnlyKeys(request, {"placement"});
@@ -388,7 +411,8 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
       placement_ = Placement{};
     } else if (placement.IsScalar()) {
       const auto saved = saved_.find(placement.Scalar());
-      if (saved == saved_.end()) Fail("out_of_range", "placement", "no saved placement '" + placement.Scalar() + "'");
+      if (saved == saved_.end())
+        Fail("out_of_range", "placement", "no saved placement '" + placement.Scalar() + "'");
       placement_ = saved->second;
     } else {
       placement_ = ReadPlacement(placement, "placement");
@@ -406,13 +430,15 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
     OnlyKeys(request, {});
     closing_ = true;
   } else {
-    Fail("unknown_op", "op", "'" + op + "' is not a request of protocol " + std::to_string(kLearningProtocolVersion));
+    Fail("unknown_op", "op",
+         "'" + op + "' is not a request of protocol " + std::to_string(kLearningProtocolVersion));
   }
   out.EndMap();
   return out.str();
 }
 
-LearningSession::Placement LearningSession::ReadPlacement(const YAML::Node& node, const std::string& field) const {
+LearningSession::Placement LearningSession::ReadPlacement(const YAML::Node& node,
+                                                          const std::string& field) const {
   if (!node.IsMap()) Fail("malformed", field, "expected {x, y, yaw} [m, m, rad]");
   OnlyKeys(node, {"x", "y", "yaw"}, field + ".");
   Placement p;
@@ -429,7 +455,8 @@ void LearningSession::SetParams(const YAML::Node& request) {
   std::string kick_name = kick_name_;
   double mass_scale = mass_scale_;
   if (request["physics"].IsDefined()) {
-    if (!request["physics"].IsMap()) Fail("malformed", "physics", "expected an object of physics.yaml keys");
+    if (!request["physics"].IsMap())
+      Fail("malformed", "physics", "expected an object of physics.yaml keys");
     Merge(physics, request["physics"]);
     ParsePhysics(physics, "physics");
   }
@@ -445,7 +472,8 @@ void LearningSession::SetParams(const YAML::Node& request) {
   }
   if (request["kick_name"].IsDefined()) {
     kick_name = String(request, "kick_name", "", "kick_name");
-    const fs::path file = root_ / "config/motions" / ModelFolder(model_name_) / (kick_name + ".yaml");
+    const fs::path file =
+        root_ / "config/motions" / ModelFolder(model_name_) / (kick_name + ".yaml");
     if (kick_name.find('/') != std::string::npos || kick_name.find('.') != std::string::npos ||
         !fs::exists(file)) {
       Fail("out_of_range", "kick_name", "no itinerary '" + kick_name + "' in config/motions");
@@ -453,10 +481,12 @@ void LearningSession::SetParams(const YAML::Node& request) {
     kick.reset(LoadTree(file));
   }
   if (request["kick"].IsDefined()) {
-    if (!request["kick"].IsMap()) Fail("malformed", "kick", "expected an object of itinerary file keys");
+    if (!request["kick"].IsMap())
+      Fail("malformed", "kick", "expected an object of itinerary file keys");
     Merge(kick, request["kick"]);
   }
-  if (request["kick"].IsDefined() || request["kick_name"].IsDefined()) ParseKick(kick, model_, "kick");
+  if (request["kick"].IsDefined() || request["kick_name"].IsDefined())
+    ParseKick(kick, model_, "kick");
   physics_.reset(physics);
   gait_.reset(gait);
   kick_.reset(kick);
@@ -464,7 +494,8 @@ void LearningSession::SetParams(const YAML::Node& request) {
   mass_scale_ = mass_scale;
 }
 
-void LearningSession::RunTrial(const YAML::Node& request, const std::function<bool()>& cancelled, JsonWriter& out) {
+void LearningSession::RunTrial(const YAML::Node& request, const std::function<bool()>& cancelled,
+                               JsonWriter& out) {
   OnlyKeys(request, {"kind", "seconds", "settle", "command", "seed", "cameras", "timeout"});
   const std::string kind = String(request, "kind", "walk", "kind");
   const double seed = Number(request, "seed", 0, 0, 9007199254740991.0, "seed");
@@ -483,7 +514,8 @@ void LearningSession::RunTrial(const YAML::Node& request, const std::function<bo
   } else {
     Fail("out_of_range", "kind", "walk or kick, got '" + kind + "'");
   }
-  out.Key("wall_time").Value(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  out.Key("wall_time")
+      .Value(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
@@ -494,7 +526,8 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
   double command[3] = {0, 0, 0};
   const YAML::Node c = request["command"];
   if (c.IsDefined()) {
-    if (!c.IsSequence() || c.size() != 3) Fail("malformed", "command", "expected [forward, left, turn]");
+    if (!c.IsSequence() || c.size() != 3)
+      Fail("malformed", "command", "expected [forward, left, turn]");
     const char* names[] = {"command[0]", "command[1]", "command[2]"};
     const double limits[] = {10, 10, 30};
     for (int a = 0; a < 3; ++a) {
@@ -509,7 +542,9 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
   MotionTrial rig(root_, model_name_);
   rig.SetGait(gait);
   std::mt19937_64 random(seed);
-  auto uniform = [&](double half) { return std::uniform_real_distribution<double>(-half, half)(random); };
+  auto uniform = [&](double half) {
+    return std::uniform_real_distribution<double>(-half, half)(random);
+  };
   rig.setup().x = placement_.x + uniform(0.003);
   rig.setup().y = placement_.y + uniform(0.003);
   rig.setup().yaw = placement_.yaw + uniform(M_PI / 180);
@@ -547,7 +582,8 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
     path += d.head<2>().norm();
     last = p;
     const RobotSensors& s = rig.trial().sensors();
-    for (std::size_t j = 0; j < kNumJoints; ++j) energy += std::abs(s.torque.values[j] * s.velocity.values[j]);
+    for (std::size_t j = 0; j < kNumJoints; ++j)
+      energy += std::abs(s.torque.values[j] * s.velocity.values[j]);
     min_up = std::min(min_up, rig.trial().up_z());
   }
   energy *= Trial::kFramePeriod;
@@ -558,7 +594,12 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
   out.Key("kind").Value("walk").Key("seed").Value(static_cast<std::int64_t>(seed));
   out.Key("measures").BeginMap();
   out.Key("measured_time").Value(measured);
-  out.Key("distance").Value(forward).Key("distance_left").Value(left).Key("path_length").Value(path);
+  out.Key("distance")
+      .Value(forward)
+      .Key("distance_left")
+      .Value(left)
+      .Key("path_length")
+      .Value(path);
   out.Key("forward_speed").Value(forward / measured).Key("left_speed").Value(left / measured);
   out.Key("displacement_R").BeginList().Value(moved_R.x()).Value(moved_R.y()).EndList();
   out.Key("heading_drift").Value(rig.turned() - turned0);
@@ -570,7 +611,12 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
     out.Key("fell_at").Null();
   }
   out.Key("min_up_z").Value(min_up).Key("energy").Value(energy);
-  out.Key("final_pose").BeginList().Value(last.x()).Value(last.y()).Value(rig.trial().yaw()).EndList();
+  out.Key("final_pose")
+      .BeginList()
+      .Value(last.x())
+      .Value(last.y())
+      .Value(rig.trial().yaw())
+      .EndList();
   out.Key("ball").BeginList().Value(ball.x()).Value(ball.y()).EndList();
   out.EndMap();
 }
@@ -578,8 +624,8 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
 void LearningSession::KickTrial(const YAML::Node& request, std::uint64_t seed, JsonWriter& out) {
   const double timeout = Number(request, "timeout", 8.0, 0.5, limits_.max_kick_timeout, "timeout");
   const motion::Itinerary kick = ParseKick(kick_, model_, "kick");
-  const motion::Itinerary stand =
-      motion::LoadItinerary(root_ / "config/motions" / ModelFolder(model_name_) / "stand.yaml", model_);
+  const motion::Itinerary stand = motion::LoadItinerary(
+      root_ / "config/motions" / ModelFolder(model_name_) / "stand.yaml", model_);
   RigSetup setup;
   setup.root = root_.string();
   setup.model = model_name_;
@@ -587,7 +633,8 @@ void LearningSession::KickTrial(const YAML::Node& request, std::uint64_t seed, J
   setup.robot_mass_scale = mass_scale_;
   ItineraryRig rig(setup, stand);
   const KickResult r = rig.Kick(kick, seed, timeout);
-  const Eigen::Vector2d moved_R = r.distance * Eigen::Vector2d(std::cos(r.direction), std::sin(r.direction));
+  const Eigen::Vector2d moved_R =
+      r.distance * Eigen::Vector2d(std::cos(r.direction), std::sin(r.direction));
   out.Key("kind").Value("kick").Key("seed").Value(static_cast<std::int64_t>(seed));
   out.Key("measures").BeginMap();
   out.Key("ball_distance").Value(r.distance).Key("ball_direction").Value(r.direction);

@@ -73,7 +73,8 @@ struct LearningLimits {
 class LearningSession {
  public:
   /// Loads the shipped gait and kicks of `model` from `root`; throws ConfigError.
-  LearningSession(const std::filesystem::path& root, const std::string& model, const LearningLimits& limits);
+  LearningSession(const std::filesystem::path& root, const std::string& model,
+                  const LearningLimits& limits);
 
   /// Answers one request line. `cancelled` is polled during trials (the
   /// client hung up): the trial is abandoned and the reply is empty.
@@ -89,13 +90,14 @@ class LearningSession {
   struct Placement {
     double x = 0, y = 0, yaw = 0;  ///< [m, m, rad] of the robot on the carpet
   };
-  std::string Dispatch(const YAML::Node& request, const std::string& op, const std::function<bool()>& cancelled,
+  std::string Dispatch(const YAML::Node& request, const std::string& op,
+                       const std::function<bool()>& cancelled,
                        const std::function<void(JsonWriter&)>& server_status);
   void SetParams(const YAML::Node& request);
   void ResetParams();
   void RunTrial(const YAML::Node& request, const std::function<bool()>& cancelled, JsonWriter& out);
-  void WalkTrial(const YAML::Node& request, std::uint64_t seed, const std::function<bool()>& cancelled,
-                 JsonWriter& out);
+  void WalkTrial(const YAML::Node& request, std::uint64_t seed,
+                 const std::function<bool()>& cancelled, JsonWriter& out);
   void KickTrial(const YAML::Node& request, std::uint64_t seed, JsonWriter& out);
   Placement ReadPlacement(const YAML::Node& node, const std::string& field) const;
 
@@ -122,6 +124,5 @@ struct RequestError {
 
 /// A reply line for an error (no newline).
 std::string ErrorReply(const YAML::Node& id, const RequestError& error);
-
 
 }  // namespace uchile::sim

@@ -19,8 +19,12 @@ class LearningSessionTest : public ::testing::Test {
     EXPECT_EQ(reply.find('\n'), std::string::npos) << "one reply, one line";
     return YAML::Load(reply);
   }
-  static std::string Field(const YAML::Node& reply) { return reply["error"]["field"].as<std::string>(); }
-  static std::string Code(const YAML::Node& reply) { return reply["error"]["code"].as<std::string>(); }
+  static std::string Field(const YAML::Node& reply) {
+    return reply["error"]["field"].as<std::string>();
+  }
+  static std::string Code(const YAML::Node& reply) {
+    return reply["error"]["code"].as<std::string>();
+  }
 };
 
 TEST_F(LearningSessionTest, HelloTellsTheProtocolAndRefusesAnotherVersion) {
@@ -72,7 +76,8 @@ TEST_F(LearningSessionTest, SetParamsCommitsAllOrNothingAndGetParamsReadsThemBac
   r = Ask(R"({"op": "get_params", "which": ["physics"]})");
   EXPECT_DOUBLE_EQ(r["physics"]["friction"]["paw_carpet"].as<double>(), 1.0) << "nothing committed";
   EXPECT_FALSE(r["gait"].IsDefined());
-  r = Ask(R"({"op": "set_params", "physics": {"friction": {"paw_carpet": 0.8}}, "robot": {"mass_scale": 1.1},
+  r = Ask(
+      R"({"op": "set_params", "physics": {"friction": {"paw_carpet": 0.8}}, "robot": {"mass_scale": 1.1},
               "gait": {"front": {"lift_height": 0.02}}, "kick_name": "kick_left_side"})");
   ASSERT_TRUE(r["ok"].as<bool>()) << r;
   r = Ask(R"({"op": "get_params"})");
@@ -83,19 +88,24 @@ TEST_F(LearningSessionTest, SetParamsCommitsAllOrNothingAndGetParamsReadsThemBac
   EXPECT_EQ(r["gait"]["front"]["operation_point"].size(), 3u);
   EXPECT_EQ(r["kick"]["name"].as<std::string>(), "kick_left_side");
   ASSERT_TRUE(Ask(R"({"op": "reset_params"})")["ok"].as<bool>());
-  EXPECT_DOUBLE_EQ(Ask(R"({"op": "get_params"})")["physics"]["friction"]["paw_carpet"].as<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(Ask(R"({"op": "get_params"})")["physics"]["friction"]["paw_carpet"].as<double>(),
+                   1.0);
 }
 
 TEST_F(LearningSessionTest, SavedPlacementsAreResetTo) {
-  ASSERT_TRUE(Ask(R"({"op": "save_placement", "name": "a", "placement": {"x": 1, "y": -2, "yaw": 0.5}})")["ok"]
-                  .as<bool>());
+  ASSERT_TRUE(
+      Ask(R"({"op": "save_placement", "name": "a", "placement": {"x": 1, "y": -2, "yaw": 0.5}})")
+          ["ok"]
+              .as<bool>());
   const YAML::Node r = Ask(R"({"op": "reset", "placement": "a"})");
   EXPECT_DOUBLE_EQ(r["placement"]["y"].as<double>(), -2);
-  EXPECT_DOUBLE_EQ(Ask(R"({"op": "reset"})")["placement"]["x"].as<double>(), 0) << "no placement: the origin";
+  EXPECT_DOUBLE_EQ(Ask(R"({"op": "reset"})")["placement"]["x"].as<double>(), 0)
+      << "no placement: the origin";
 }
 
 TEST_F(LearningSessionTest, AWalkTrialWithOneSeedGivesTheSameMeasuresTwice) {
-  const std::string trial = R"({"op": "trial", "kind": "walk", "seconds": 2, "command": [0.3, 0, 0], "seed": 11})";
+  const std::string trial =
+      R"({"op": "trial", "kind": "walk", "seconds": 2, "command": [0.3, 0, 0], "seed": 11})";
   YAML::Node a = Ask(trial), b = Ask(trial);
   ASSERT_TRUE(a["ok"].as<bool>()) << a;
   for (const char* key : {"distance", "distance_left", "heading_drift", "energy", "min_up_z"}) {
@@ -113,20 +123,30 @@ TEST_F(LearningSessionTest, AKickTrialMovesTheBallTheSameTwice) {
   YAML::Node a = Ask(trial), b = Ask(trial);
   ASSERT_TRUE(a["ok"].as<bool>()) << a;
   EXPECT_GT(a["measures"]["ball_distance"].as<double>(), 0.3);
-  EXPECT_EQ(a["measures"]["ball_distance"].as<double>(), b["measures"]["ball_distance"].as<double>());
+  EXPECT_EQ(a["measures"]["ball_distance"].as<double>(),
+            b["measures"]["ball_distance"].as<double>());
 }
 
 TEST_F(LearningSessionTest, ACancelledTrialLeavesNoReply) {
-  const std::string reply =
-      session_.Handle(R"({"op": "trial", "seconds": 30, "command": [0.3, 0, 0]})", [] { return true; });
+  const std::string reply = session_.Handle(
+      R"({"op": "trial", "seconds": 30, "command": [0.3, 0, 0]})", [] { return true; });
   EXPECT_TRUE(reply.empty());
 }
 
 TEST(JsonWriterTest, WritesNestedValuesWithCommasAndEscapes) {
   JsonWriter out;
-  out.BeginMap().Key("a").Value(1.5).Key("b").BeginList().Value(true).Value("x\"y").Null().EndList();
+  out.BeginMap()
+      .Key("a")
+      .Value(1.5)
+      .Key("b")
+      .BeginList()
+      .Value(true)
+      .Value("x\"y")
+      .Null()
+      .EndList();
   out.Key("c").Value(YAML::Load("{n: 3, s: abc, q: '4', l: [1, 2]}")).EndMap();
-  EXPECT_EQ(out.str(), R"({"a":1.5,"b":[true,"x\"y",null],"c":{"n":3,"s":"abc","q":"4","l":[1,2]}})");
+  EXPECT_EQ(out.str(),
+            R"({"a":1.5,"b":[true,"x\"y",null],"c":{"n":3,"s":"abc","q":"4","l":[1,2]}})");
 }
 
 }  // namespace
