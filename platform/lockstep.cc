@@ -119,16 +119,18 @@ LockstepParticipant::Next LockstepParticipant::AwaitTick() {
         if (bus_.Handle(std::max(1, MillisecondsUntil(deadline))) < 0) return Next::kInputEnded;
       }
       // The acknowledgement's counters, taken now. What the protocol fixes is
-      // every message stamped before the tick and the tick's listed inputs;
-      // anything else stamped at or after it (a peer's outputs of this tick,
-      // which may overtake a camera frame travelling on another socket) may or
-      // may not be in yet, so it is left out. So are accepted clock messages:
-      // they travel on the main bus, in no fixed order with the robot's.
+      // every message stamped before the previous tick and the tick's listed
+      // inputs; anything else stamped from then on (a peer's outputs of this
+      // tick, which may overtake a camera frame travelling on another socket,
+      // and may be stamped a tick early: percepts carry their frame's exposure
+      // time) may or may not be in yet, so it is left out. So are accepted
+      // clock messages: they travel on the main bus, in no fixed order with the robot's.
+      const int64_t settled = tick_.utime - tick_.period_us;
       counters_ = bus_.TotalStats();
-      counters_.received -= bus_.ReceivedAfter(tick_.utime - 1);
+      counters_.received -= bus_.ReceivedAfter(settled - 1);
       for (const auto& input : tick_.inputs) {
         const InboxBase* inbox = bus_.Find(input.channel);
-        if (input.utime >= tick_.utime && inbox && inbox->Has(input.utime)) ++counters_.received;
+        if (input.utime >= settled && inbox && inbox->Has(input.utime)) ++counters_.received;
       }
       if (const InboxBase* clock = bus_.Find(kClockChannel)) counters_.received -= clock->stats().received;
       ++ticks_served_;
