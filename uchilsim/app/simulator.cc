@@ -394,15 +394,13 @@ struct Simulator::Impl {
     bus->Publish(robot.channels.joint_state, robot.state);
     clock->List(robot.name, robot.channels.joint_state);
     clock->Serve({robot.name, "engine"});
-    // The game state, every tick: the engine serves every tick and reads it,
-    // and it travels on the main bus, in no fixed order with the robot's own
-    // messages, so only a listed one is surely in before the tick is served.
-    if (game_state_utime >= 0) clock->List(robot.name, std::string(platform::kGameStateChannel), game_state_utime);
     if (index >= exposed.size() || !exposed[index]) return;
     bus->Publish(robot.channels.camera, frames[index]);
     clock->List(robot.name, robot.channels.camera, frames[index].utime);
     clock->Serve({robot.name, "perceptual"});
-    // The team messages due, on the ticks both processes serve.
+    // What both processes read on these ticks only: the game state (which goal
+    // the team defends, the phase) and the team messages due.
+    if (game_state_utime >= 0) clock->List(robot.name, std::string(platform::kGameStateChannel), game_state_utime);
     if (relay->Deliver(RobotIndex(robot.id), clock->utime(), &inbox)) {
       bus->Publish(robot.channels.team_in, inbox);
       clock->List(robot.name, robot.channels.team_in);
