@@ -85,9 +85,7 @@ void FillWorld(const Knowledge& k, const Pose2& odometry, double time, strategy:
   if (w->ball_R_age < 0.3) {
     // Vision's own fresh sighting, through the pose now, is newer than the
     // localization's ball filter (which smooths, and crawls after a jump).
-    const double c = std::cos(w->x_W.z()), s = std::sin(w->x_W.z());
-    w->p_W_ball = w->x_W.head<2>() + Eigen::Vector2d(c * w->p_R_ball.x() - s * w->p_R_ball.y(),
-                                                     s * w->p_R_ball.x() + c * w->p_R_ball.y());
+    w->p_W_ball = strategy::ToW(w->x_W, w->p_R_ball);
     w->ball_age = std::min(w->ball_age, w->ball_R_age);
   }
   w->p_R_opponent_goal = CarryR(k.p_R_goal, k.odometry_at_goal, odometry);

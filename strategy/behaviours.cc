@@ -21,13 +21,6 @@ Eigen::Matrix2d Rotation(double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
   return (Eigen::Matrix2d() << c, -s, s, c).finished();
 }
-/// A place in W seen from R (pose x_W).
-Eigen::Vector2d ToR(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_W) {
-  return Rotation(-x_W.z()) * (p_W - x_W.head<2>());
-}
-Eigen::Vector2d ToW(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_R) {
-  return x_W.head<2>() + Rotation(x_W.z()) * p_R;
-}
 Eigen::Vector2d Unit(const Eigen::Vector2d& d, const Eigen::Vector2d& fallback) {
   const double n = d.norm();
   return n > 1e-9 ? Eigen::Vector2d(d / n) : fallback;

@@ -10,12 +10,6 @@ namespace uchile::strategy {
 
 namespace {
 
-Eigen::Vector2d ToR(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_W) {
-  const double c = std::cos(x_W.z()), s = std::sin(x_W.z());
-  const Eigen::Vector2d d = p_W - x_W.head<2>();
-  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
-}
-
 std::string Stamp(double time) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%9.3f s ", time);

@@ -8,6 +8,7 @@
 // Ages are seconds before `time`. Nothing here is read from a clock: the
 // caller stamps `time`.
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -66,6 +67,17 @@ struct WorldModel {
 
 /// The teammate's ball age now: its age when sent plus the message's age.
 inline double TeammateBallAge(const TeammateInfo& t) { return t.ball_age + t.message_age; }
+
+/// A place in W seen from R at pose x_W (x, y, theta), and back.
+inline Eigen::Vector2d ToR(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_W) {
+  const double c = std::cos(x_W.z()), s = std::sin(x_W.z());
+  const Eigen::Vector2d d = p_W - x_W.head<2>();
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+inline Eigen::Vector2d ToW(const Eigen::Vector3d& x_W, const Eigen::Vector2d& p_R) {
+  const double c = std::cos(x_W.z()), s = std::sin(x_W.z());
+  return x_W.head<2>() + Eigen::Vector2d(c * p_R.x() - s * p_R.y(), s * p_R.x() + c * p_R.y());
+}
 
 }  // namespace uchile::strategy
 
