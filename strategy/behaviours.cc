@@ -184,6 +184,36 @@ Eigen::Vector2d Behaviours::Destination(const PotentialField& field, const Eigen
   return mean / static_cast<double>(n);
 }
 
+void Behaviours::KeepIn(const WorldModel& world, bool field_player, MotionRequest* out) const {
+  if (out->body != MotionRequest::Body::kWalk) return;
+  const Eigen::Matrix2d R_W = Rotation(world.x_W.z());
+  Eigen::Vector2d v_W = R_W * Eigen::Vector2d(out->walk.forward, out->walk.left);
+  const Eigen::Vector2d p = world.x_W.head<2>();
+  // The lines: nothing further out beyond line_keep_in inside them.
+  const Eigen::Vector2d inside(field_.length / 2 - params_.line_keep_in, field_.width / 2 - params_.line_keep_in);
+  for (int i = 0; i < 2; ++i) {
+    if (std::abs(p[i]) > inside[i] && v_W[i] * p[i] > 0) v_W[i] = 0;
+  }
+  // The own area (at -x in W), grown by area_keep_out: no deeper; inside it
+  // proper (a penalty is near), out the nearer way.
+  if (field_player) {
+    const double front = -field_.length / 2 + field_.penalty_area_depth;
+    const double side = field_.penalty_area_width / 2;
+    const double m = params_.area_keep_out;
+    const double out_front = front + m - p.x(), out_side = side + m - std::abs(p.y());
+    if (out_front > 0 && out_side > 0) {
+      const bool by_front = out_front < out_side;
+      const Eigen::Vector2d exit = by_front ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, p.y() >= 0 ? 1 : -1);
+      const double deeper = -v_W.dot(exit);
+      if (deeper > 0) v_W += deeper * exit;
+      if ((by_front ? out_front : out_side) > m) v_W += params_.align_max_speed * exit;
+    }
+  }
+  const Eigen::Vector2d v_R = R_W.transpose() * v_W;
+  out->walk.forward = v_R.x();
+  out->walk.left = v_R.y();
+}
+
 // ---- complex behaviours (§5.3.2) -------------------------------------------
 
 bool Behaviours::GoToObjective(const WorldModel& world, const PotentialField& field,
@@ -303,10 +333,22 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
     saw_kicking_ = false;
   };
 
+  // A kick that left the ball where it was hit a robot on the far side: the
+  // next kicks go sideways, out of the press (vision does not see robots).
+  if (checking_kick_ && fresh && now - kick_end_time_ > params_.blocked_check_time) {
+    checking_kick_ = false;
+    if ((ball_W - kick_ball_W_).norm() < params_.blocked_distance) blocked_until_ = now + params_.blocked_time;
+  }
+  const bool blocked = now < blocked_until_;
+
   switch (stage_) {
     case Stage::kKick:
       saw_kicking_ = saw_kicking_ || world.kicking;
-      if (world.kicked || (saw_kicking_ && !world.kicking) || now - stage_since_ > 3.0) enter(Stage::kApproach);
+      if (world.kicked || (saw_kicking_ && !world.kicking) || now - stage_since_ > 3.0) {
+        checking_kick_ = true;
+        kick_end_time_ = now;
+        enter(Stage::kApproach);
+      }
       break;
     case Stage::kPush:
       if (now - stage_since_ > params_.push_time || !pushable) enter(Stage::kApproach);
@@ -364,13 +406,16 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   const double wanted = Heading(target_R - ball_R);  // the way the ball must go, in R
   const KickOption* best = kick_;
   double best_error = best ? std::abs(Wrap(wanted - best->direction)) - 0.4 : 1e9;  // hysteresis
+  if (blocked && best && std::abs(best->direction) < params_.side_kick_angle) best_error = 1e9;
   for (const KickOption& k : kicks_) {
+    if (blocked && std::abs(k.direction) < params_.side_kick_angle) continue;  // not into the press again
     const double e = std::abs(Wrap(wanted - k.direction));
     if (e < best_error) {
       best = &k;
       best_error = e;
     }
   }
+  if (!best) best = kick_;
   kick_ = best;
   low_level::LookAt({ball_R.x(), ball_R.y(), field_.ball_radius}, out);
   activity_ = Activity::kLiningUp;
@@ -381,11 +426,16 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   const double heading_error = Wrap(wanted - kick_->direction);
   const Eigen::Vector2d offset = ball_R - kick_->ball_R;
   // A kick at the goal may go anywhere into its mouth (less a margin).
+  // Far from the target only forward counts, and a crowd seldom waits for an aim.
   const double to_target = (target_R - ball_R).norm();
+  const bool far = to_target > params_.far_distance;
+  const bool escaping = blocked && std::abs(kick_->direction) >= params_.side_kick_angle;
   const double tolerance =
-      at_goal ? std::max(params_.kick_heading_tolerance,
-                         std::atan2(std::max(0.0, field_.goal_width / 2 - params_.goal_margin), to_target))
-              : params_.kick_heading_tolerance;
+      escaping  ? std::numbers::pi / 2
+      : far     ? params_.far_heading_tolerance
+      : at_goal ? std::max(params_.kick_heading_tolerance,
+                           std::atan2(std::max(0.0, field_.goal_width / 2 - params_.goal_margin), to_target))
+                : params_.kick_heading_tolerance;
   const bool aimed = std::abs(heading_error) < tolerance;
   if (stage_ == Stage::kAim) {
     // Standing, the ball checked: a last look at the target (vision's goal
@@ -398,6 +448,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
     }
     if (std::abs(Wrap(Heading(target_R - kick_ball_R_) - kick_->direction)) < tolerance) {
       enter(Stage::kKick);
+      kick_ball_W_ = ball_W;
       low_level::Kick(kick_->direction, out);
       activity_ = Activity::kKicking;
       return;
@@ -412,6 +463,13 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
     const bool checked = world.standing && now - stage_since_ >= params_.settle_time && world.ball_R_age < 0.1;
     if (checked && offset.norm() < params_.kick_position_tolerance) {
       kick_ball_R_ = ball_R;
+      if ((far || escaping) && aimed) {
+        enter(Stage::kKick);
+        kick_ball_W_ = ball_W;
+        low_level::Kick(kick_->direction, out);
+        activity_ = Activity::kKicking;
+        return;
+      }
       enter(Stage::kAim);
       low_level::StandStill(out);
       activity_ = Activity::kAiming;
@@ -482,6 +540,12 @@ void Behaviours::Run(const BehaviourCommand& command, const WorldModel& world, R
   const bool goalie_place = command.behaviour == HighLevelBehaviour::kGoaliePosition;
   arrive_distance_ = goalie_place ? params_.goalie_arrive_distance : params_.arrive_distance;
   leave_distance_ = goalie_place ? params_.goalie_leave_distance : params_.leave_distance;
+  RunBehaviour(command, world, role, frame, out);
+  KeepIn(world, role != Role::kGoalie, out);
+}
+
+void Behaviours::RunBehaviour(const BehaviourCommand& command, const WorldModel& world, Role role,
+                              const TeamFrame& frame, MotionRequest* out) {
   switch (command.behaviour) {
     case HighLevelBehaviour::kGoToBallAndKick:
       GoToBallAndKick(world, command.p_W_kick_target, role != Role::kGoalie, out);
@@ -531,6 +595,8 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
     throw ConfigError(walk.Where("path_steps") + ": expected 1 .. 1000, got " + std::to_string(p->path_steps));
   }
   ReadInRange(walk, "lookahead", 0.0, 2.0, "m", &p->lookahead);
+  ReadInRange(walk, "line_keep_in", -0.5, 1.0, "m", &p->line_keep_in);
+  ReadInRange(walk, "area_keep_out", -0.5, 1.0, "m", &p->area_keep_out);
 
   ParamReader& fields = reader.Child("fields");
   ReadInRange(fields, "border_weight", 0.0, 10.0, "", &p->border_weight);
@@ -562,6 +628,12 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "heading_tolerance", 0.001, 1.0, "rad", &p->kick_heading_tolerance);
   ReadInRange(kick, "settle_time", 0.0, 5.0, "s", &p->settle_time);
   ReadInRange(kick, "aim_time", 0.0, 5.0, "s", &p->aim_time);
+  ReadInRange(kick, "blocked_check_time", 0.0, 5.0, "s", &p->blocked_check_time);
+  ReadInRange(kick, "blocked_distance", 0.0, 2.0, "m", &p->blocked_distance);
+  ReadInRange(kick, "blocked_time", 0.0, 60.0, "s", &p->blocked_time);
+  ReadInRange(kick, "side_kick_angle", 0.0, 3.2, "rad", &p->side_kick_angle);
+  ReadInRange(kick, "far_distance", 0.0, 20.0, "m", &p->far_distance);
+  ReadInRange(kick, "far_heading_tolerance", 0.001, 1.5, "rad", &p->far_heading_tolerance);
   ReadInRange(kick, "goal_margin", 0.0, 1.0, "m", &p->goal_margin);
   ReadInRange(kick, "align_gain", 0.0, 20.0, "1/s", &p->align_gain);
   ReadInRange(kick, "align_max_speed", 0.0, 1.0, "m/s", &p->align_max_speed);

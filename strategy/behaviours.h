@@ -61,6 +61,8 @@ class Behaviours {
     double path_step = 0.05;      ///< [m] force-focus step (§5.2)
     int path_steps = 40;          ///< steps evaluated per tick
     double lookahead = 0.25;      ///< [m] along the path: where the robot heads
+    double line_keep_in = 0.05;   ///< [m] closer to a boundary line than this, no walking further out
+    double area_keep_out = 0.15;  ///< [m] a field player this near the own penalty area walks no deeper
 
     // Potential field weights (eq. 25; < 0 attracts). Lines per metre.
     double border_weight = 0.15;         ///< the four boundary lines, repulsive
@@ -92,6 +94,12 @@ class Behaviours {
     double kick_heading_tolerance = 0.12;    ///< [rad]
     double settle_time = 0.3;       ///< [s] standing before the last check (vision catches up)
     double aim_time = 0.6;          ///< [s] then looking at the target before kicking
+    double far_distance = 1.6;      ///< [m] a kick target farther away is kicked at without aiming ...
+    double far_heading_tolerance = 0.35;  ///< [rad] ... within this (forward is what counts there)
+    double blocked_check_time = 0.5;  ///< [s] after a kick, where vision sees the ball then tells ...
+    double blocked_distance = 0.3;    ///< [m] ... a kick that moved it less than this was blocked: ...
+    double blocked_time = 4.0;        ///< [s] ... for this long only kicks this far off the robot's
+    double side_kick_angle = 1.0;     ///< [rad] ... heading (side kicks) are lined up, at any forward way
     double goal_margin = 0.15;      ///< [m] a kick at the goal may aim anywhere in its mouth but this near a post
     double align_gain = 2.5;        ///< [1/s] speed per metre of ball offset
     double align_max_speed = 0.12;  ///< [m/s]
@@ -176,7 +184,12 @@ class Behaviours {
   void AddBorders(PotentialField* field) const;
   void AddTeammates(const WorldModel& world, PotentialField* field) const;
   void AddOwnArea(PotentialField* field) const;
+  /// Walks that would leave the field, or take a field player into its own
+  /// penalty area, lose that part (penalties cost 30 s: report §5, rules).
+  void KeepIn(const WorldModel& world, bool field_player, motion::MotionRequest* out) const;
   void FieldSearchBall(const WorldModel& world, motion::MotionRequest* out);
+  void RunBehaviour(const BehaviourCommand& command, const WorldModel& world, Role role, const TeamFrame& frame,
+                    motion::MotionRequest* out);
   void Reset();
 
   enum class Stage : std::int8_t { kApproach, kLineUp, kSettle, kAim, kKick, kPush };
@@ -197,6 +210,10 @@ class Behaviours {
   const KickOption* kick_ = nullptr;
   Eigen::Vector2d kick_ball_R_ = Eigen::Vector2d::Zero();
   bool saw_kicking_ = false;
+  Eigen::Vector2d kick_ball_W_ = Eigen::Vector2d::Zero();  // the ball when the last kick was asked for
+  bool checking_kick_ = false;  // the last kick's effect is still to be seen
+  double kick_end_time_ = 0;
+  double blocked_until_ = -1;
   // Searching: 0 turning here, 1 walking to a, 2 turning at a, 3 walking to b, 4 turning at b (then 1).
   int search_phase_ = 0;
   double search_since_ = 0;

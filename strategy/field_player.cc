@@ -44,13 +44,14 @@ double FieldPlayer::BallCost(const Eigen::Vector3d& x_W, const Eigen::Vector2d& 
 bool FieldPlayer::KeepsGoingToBall(const WorldModel& world, const BallKnowledge& ball) const {
   // "Another player goes to ball": another player is closer and goes to play
   // it (or is clearly closer). A farther player going too does not stop this
-  // one; it stops itself (decision 0009).
+  // one; it stops itself; one going too and about as close (going_margin:
+  // the robots' ball estimates differ by that much) stops neither (decision 0009).
   if (ball.lost) return false;
   const double own = BallCost(world.x_W, ball.p_W_ball);
   for (const TeammateInfo& t : world.teammates) {
     if (t.message_age > params_.teammate_timeout || t.role == Role::kGoalie) continue;
     const double cost = BallCost(t.x_W, ball.p_W_ball);
-    if (cost + params_.closer_margin <= own || (t.going_to_ball && cost < own)) return false;
+    if (cost + params_.closer_margin <= own || (t.going_to_ball && cost + params_.going_margin < own)) return false;
   }
   return true;
 }
@@ -153,6 +154,7 @@ void FieldPlayer::Update(const WorldModel& world, Output* out) {
 
 void ReadParams(ParamReader& reader, FieldPlayer::Params* params) {
   ReadInRange(reader, "closer_margin", 0.0, 3.0, "m", &params->closer_margin);
+  ReadInRange(reader, "going_margin", 0.0, 3.0, "m", &params->going_margin);
   ReadInRange(reader, "angle_weight", 0.0, 5.0, "m/rad", &params->angle_weight);
   ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);
   ReadInRange(reader, "ball_known_age", 0.0, 60.0, "s", &params->ball_known_age);

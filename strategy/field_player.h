@@ -49,6 +49,8 @@ class FieldPlayer {
   struct Params {
     double closer_margin =
         0.50;  ///< [m] this much closer than the next field player: go regardless
+    double going_margin =
+        0.20;  ///< [m] a teammate going too must be this much closer to stop this one (no dithering)
     double angle_weight =
         0.20;  ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)
     double look_time = 2.0;  ///< [s] looking to objective before searching ("about two seconds")

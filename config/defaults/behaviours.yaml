@@ -16,6 +16,8 @@ walk:                       # "Go to an Objective"
   path_step: 0.05           # m: the force-focus step (§5.2)
   path_steps: 40            # force evaluations per tick
   lookahead: 0.25           # m along the path: where the robot heads
+  line_keep_in: 0.05        # m: this near a boundary line no walk goes further out (10 cm beyond is a penalty)
+  area_keep_out: 0.15       # m: this near the own penalty area a field player walks no deeper (illegal defender)
 
 fields:                     # Figures 14 and 15
   border_weight: 0.15       # the four boundary lines
@@ -48,6 +50,12 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   position_tolerance: 0.030 # m: ... go on if the ball is still this near the kick's point:
   goal_margin: 0.15         # m: at the goal the kick may aim anywhere in its mouth but this near a post
   aim_time: 0.6             # s looking at the target (the opponent goal as vision sees it), then kick if aimed
+  far_distance: 1.6         # m: a target farther away is kicked at without aiming, ...
+  far_heading_tolerance: 0.35  # rad: ... this near its direction (forward is what counts there)
+  blocked_check_time: 0.5   # s after a kick vision looks where the ball is: ...
+  blocked_distance: 0.3     # m: ... moved less than this, the kick hit a robot beyond it: ...
+  blocked_time: 4.0         # s: ... for this long only side kicks (this far off the heading) are lined up,
+  side_kick_angle: 1.0      # rad: ... any of them that does not play the ball back
   align_gain: 2.5           # 1/s
   align_max_speed: 0.12     # m/s
   push_cone: 0.35           # rad: pushing goes on while the robot faces the ball's way to the target this well ...

@@ -2,6 +2,7 @@
 # Metres, radians and seconds, in W (+x toward the opponent goal).
 
 closer_margin: 0.50    # §5.5.2 "can go to ball": "at least 50cm closer to the ball than the next player"
+going_margin: 0.20    # "another player goes to ball": going too, and this much closer; nearer than that both go on (decision 0009)
 angle_weight: 0.20     # §5.1.2 the distance to the ball "takes into account ... the angle" [m/rad] (decision 0009)
 look_time: 2.0         # §5.5.2 "looking to objective": "after a short time (about two seconds)"
 ball_known_age: 3.0    # §5.5.2 "ball lost": how old a sighting may be to know the ball (decision 0009)

@@ -101,11 +101,71 @@ TEST(BehavioursTest, GoToBallAndKickReachesAKickFromEverySide) {
       const double target_heading = std::atan2(to_target.y(), to_target.x());
       ASSERT_EQ(r.body, MotionRequest::Body::kKick) << where;
       const double way = robot.world.x_W.z() + behaviours.kick()->direction;
-      EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), 0.15) << where;
+      // Far from the target the kick only has to go forward (far_heading_tolerance).
+      const double tolerance = to_target.norm() > params.far_distance ? params.far_heading_tolerance : 0.15;
+      EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), tolerance) << where;
       EXPECT_LT((robot.world.p_R_ball - behaviours.kick()->ball_R).norm(), params.kick_position_tolerance) << where;
     }
   }
   EXPECT_EQ(reached, starts);
+}
+
+// Aiming (standing, looking at the goal) is for kicks near the goal; far
+// from it the checked kick goes at once.
+TEST(BehavioursTest, OnlyKicksNearTheTargetAreAimed) {
+  const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
+  const Eigen::Vector2d target(field.length / 2, 0);
+  for (const double ball_x : {-1.0, 2.0}) {
+    Behaviours behaviours(params, field, Kicks());
+    KinematicRobot robot;
+    robot.ball = {ball_x, 0.1};
+    robot.world.x_W = {ball_x - 0.6, 0.3, 0};
+    bool aimed = false, kicked = false;
+    MotionRequest r;
+    for (int i = 0; i < 30 * 125 && !kicked; ++i) {
+      robot.See();
+      behaviours.GoToBallAndKick(robot.world, target, true, &r);
+      aimed = aimed || behaviours.activity() == Behaviours::Activity::kAiming;
+      kicked = r.body == MotionRequest::Body::kKick;
+      robot.Move(r, 0.008);
+    }
+    ASSERT_TRUE(kicked) << "ball at x " << ball_x;
+    const bool far = (target - robot.ball).norm() > params.far_distance;
+    EXPECT_EQ(aimed, !far) << "ball at x " << ball_x;
+  }
+}
+
+// However it is led, a field player walks no deeper than area_keep_out into
+// its own penalty area's surroundings; the goalie may go in.
+TEST(BehavioursTest, WalksKeepFieldPlayersOutOfTheirOwnArea) {
+  const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
+  const double front = -field.length / 2 + field.penalty_area_depth;
+  ASSERT_GT(params.area_keep_out, 0.05);
+  for (const Role role : {Role::kDefender, Role::kGoalie}) {
+    Behaviours behaviours(params, field, Kicks());
+    KinematicRobot robot;
+    robot.world.x_W = {-1.2, 0.2, std::numbers::pi};
+    BehaviourCommand command;
+    command.behaviour = HighLevelBehaviour::kGoaliePosition;  // a strong pull to the goal's middle
+    command.has_target = true;
+    command.p_W_target = {-field.length / 2 + 0.15, 0};
+    MotionRequest r;
+    double deepest = 1e9;
+    for (int i = 0; i < 20 * 125; ++i) {
+      robot.See();
+      behaviours.NewTick();
+      behaviours.Run(command, robot.world, role, TeamFrame{}, &r);
+      robot.Move(r, 0.008);
+      deepest = std::min(deepest, robot.world.x_W.x());
+    }
+    if (role == Role::kGoalie) {
+      EXPECT_LT(deepest, front - 0.3) << "the goalie reaches its place";
+    } else {
+      EXPECT_GT(deepest, front + params.area_keep_out - 0.01) << "the defender stays out of the area";
+    }
+  }
 }
 
 }  // namespace

@@ -218,7 +218,9 @@ TEST_F(FieldPlayerTest, GoingToBallGoesOnWhenOnlyAFartherPlayerGoesToo) {
   w.teammates[1].x_W = {0.4, 0.1, 0};  // a field player slightly farther, going too
   w.teammates[1].going_to_ball = true;
   EXPECT_EQ(Step(w), S::kGoingToBall);
-  w.teammates[1].x_W = {0.7, 0.0, 0};  // now slightly closer, and going: this one stops
+  w.teammates[1].x_W = {0.7, 0.0, 0};  // now slightly closer (within going_margin): both go on
+  EXPECT_EQ(Step(w), S::kGoingToBall);
+  w.teammates[1].x_W = {0.85, 0.0, 0};  // closer by more than going_margin, and going: this one stops
   EXPECT_EQ(Step(w), S::kPositioning);
   EXPECT_EQ(LastCondition(), Condition::kAnotherPlayerGoesToBall);
 }
