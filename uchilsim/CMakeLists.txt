@@ -37,10 +37,13 @@ set_target_properties(itinerary-tuner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 add_subdirectory(trial/test)
 
 # learn: the learning interface on TCP (docs/learning-protocol.md): sessions
-# (one simulator instance per client), the server and uchilsim-learn.
-add_library(uchile_sim_learn learn/learning_session.cc learn/learning_server.cc)
+# (one simulator instance per client), the server and uchilsim-learn. Camera
+# trials render through the match's camera pipeline and read simulator.yaml's
+# camera period: uchile_sim_app.
+add_library(uchile_sim_learn learn/learning_session.cc learn/learning_server.cc learn/trial_cameras.cc)
 target_include_directories(uchile_sim_learn PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(uchile_sim_learn PUBLIC uchile_sim_itinerary_rig uchile_sim_motion_trial PRIVATE uchile_warnings)
+target_link_libraries(uchile_sim_learn PUBLIC uchile_sim_itinerary_rig uchile_sim_motion_trial uchile_sim_app
+                      PRIVATE uchile_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(uchile_sim_learn PUBLIC Threads::Threads)
 add_executable(uchilsim-learn learn/learn_main.cc)

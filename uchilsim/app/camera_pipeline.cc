@@ -1,5 +1,6 @@
 #include "uchilsim/app/camera_pipeline.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <utility>
 
@@ -62,6 +63,11 @@ void CameraPipeline::Close() {
   if (video_) video_->Close();
 }
 
+double CameraPipeline::render_seconds() {
+  std::lock_guard lock(mutex_);
+  return render_seconds_;
+}
+
 void CameraPipeline::Loop() {
   try {
     RendererOptions options;
@@ -93,12 +99,15 @@ void CameraPipeline::Loop() {
     if (stop_) break;
     lock.unlock();
     std::exception_ptr error;
+    const auto start = std::chrono::steady_clock::now();
     try {
       Render();
     } catch (...) {
       error = std::current_exception();
     }
+    const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
     lock.lock();
+    render_seconds_ += spent.count();
     error_ = error;
     busy_ = false;
     changed_.notify_all();

@@ -93,6 +93,9 @@ class CameraPipeline {
   void Collect(std::vector<uchile_msgs::camera_frame_t>* frames, std::vector<bool>* exposed);
   /// Finishes the video (also done by the destructor).
   void Close();
+  /// [s] wall time the render thread has spent rendering so far (camera
+  /// frames, the camera model, YUV, video frames): a figure, not simulated time.
+  double render_seconds();
 
  private:
   void Loop();
@@ -103,6 +106,7 @@ class CameraPipeline {
   std::mutex mutex_;
   std::condition_variable changed_;
   bool busy_ = false, stop_ = false, ready_ = false;
+  double render_seconds_ = 0;  // guarded by mutex_
   std::exception_ptr error_;
   WorldSnapshot job_;
   // Render thread only:

@@ -4,13 +4,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
 #include <set>
 
 #include "common/config.h"
 #include "motion/gait.h"
 #include "motion/itinerary.h"
+#include "uchilsim/app/simulator.h"
+#include "uchilsim/learn/trial_cameras.h"
 #include "uchilsim/physics/physics_params.h"
+#include "uchilsim/render/camera_model.h"
 #include "uchilsim/trial/itinerary_rig.h"
 #include "uchilsim/trial/motion_trial.h"
 
@@ -226,9 +230,11 @@ std::string ToYaml(const YAML::Node& node) {
       message = rest.substr(colon + 2);
     }
   }
-  const bool malformed = message.find("unknown key") != std::string::npos ||
-                         message.find("expected") != std::string::npos ||
-                         message.find("required") != std::string::npos;
+  // "expected a value in [lo, hi]" (the camera model's ranges) is a range, not a shape.
+  const bool range = message.rfind("expected a value in", 0) == 0;
+  const bool malformed = !range && (message.find("unknown key") != std::string::npos ||
+                                    message.find("expected") != std::string::npos ||
+                                    message.find("required") != std::string::npos);
   Fail(malformed ? "malformed" : "out_of_range", field, message);
 }
 
@@ -256,6 +262,18 @@ motion::Gait ParseGait(const YAML::Node& tree, const std::string& source) {
     FailFromConfig(e, source);
   }
   return gait;
+}
+
+CameraModelParams ParseCamera(const YAML::Node& tree, const std::string& source) {
+  CameraModelParams params;
+  try {
+    ParamReader reader = ParamReader::FromString(ToYaml(tree), source);
+    ReadParams(reader, &params);
+    reader.Finish();
+  } catch (const ConfigError& e) {
+    FailFromConfig(e, source);
+  }
+  return params;
 }
 
 motion::Itinerary ParseKick(const YAML::Node& tree, const RobotModel& model,
@@ -292,9 +310,13 @@ LearningSession::LearningSession(const fs::path& root, const std::string& model,
   const auto physics_file = config.Find("physics");
   shipped_physics_.reset(physics_file ? LoadTree(*physics_file) : YAML::Node(YAML::NodeType::Map));
   shipped_gait_.reset(LoadTree(root / "config/gaits" / (ModelFolder(model) + ".yaml")));
+  const auto camera_file = config.Find("camera_model");
+  shipped_camera_.reset(camera_file ? LoadTree(*camera_file) : YAML::Node(YAML::NodeType::Map));
+  camera_period_ticks_ = LoadParams<SimulatorParams>(config, "simulator", nullptr).camera_period_ticks;
   // What the server starts from must itself pass the readers (a bad shipped file fails at start).
   ParsePhysics(shipped_physics_, "physics");
   ParseGait(shipped_gait_, "gait");
+  ParseCamera(shipped_camera_, "camera");
   ResetParams();
 }
 
@@ -302,6 +324,7 @@ void LearningSession::ResetParams() {
   // Node::reset rebinds; operator= would write into the node shared with others.
   physics_.reset(YAML::Clone(shipped_physics_));
   gait_.reset(YAML::Clone(shipped_gait_));
+  camera_.reset(YAML::Clone(shipped_camera_));
   kick_name_ = "kick_forward_head";
   kick_.reset(
       LoadTree(root_ / "config/motions" / ModelFolder(model_name_) / (kick_name_ + ".yaml")));
@@ -344,9 +367,11 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
   if (op == "hello") {
     OnlyKeys(request, {"version"});
     const double version = Number(request, "version", kLearningProtocolVersion, 0, 1e9, "version");
-    if (version != kLearningProtocolVersion) {
+    if (version != std::floor(version) || version < kOldestLearningProtocolVersion ||
+        version > kLearningProtocolVersion) {
       Fail("unsupported", "version",
-           "this server speaks protocol " + std::to_string(kLearningProtocolVersion));
+           "this server speaks protocols " + std::to_string(kOldestLearningProtocolVersion) +
+               " to " + std::to_string(kLearningProtocolVersion));
     }
     out.Key("protocol").Value(kLearningProtocolVersion).Key("server").Value("uchilsim-learn");
     out.Key("model").Value(model_name_);
@@ -357,7 +382,8 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
         .EndMap();
   } else if (op == "get_params") {
     OnlyKeys(request, {"which"});
-    std::set<std::string> which = {"physics", "robot", "gait", "kick", "placement", "joint_limits"};
+    std::set<std::string> which = {"physics",   "robot",        "gait",   "kick",
+                                   "placement", "joint_limits", "camera", "camera_optics"};
     if (request["which"].IsDefined()) {
       if (!request["which"].IsSequence()) Fail("malformed", "which", "expected a list of names");
       std::set<std::string> asked;
@@ -365,7 +391,8 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
         const std::string name = request["which"][i].IsScalar() ? request["which"][i].Scalar() : "";
         if (!which.contains(name)) {
           Fail("malformed", "which[" + std::to_string(i) + "]",
-               "one of physics, robot, gait, kick, placement, joint_limits");
+               "one of physics, robot, gait, kick, placement, joint_limits, camera, "
+               "camera_optics");
         }
         asked.insert(name);
       }
@@ -376,6 +403,17 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
       out.Key("robot").BeginMap().Key("mass_scale").Value(mass_scale_).EndMap();
     if (which.contains("gait")) out.Key("gait").Value(gait_);
     if (which.contains("kick")) out.Key("kick").Value(kick_);
+    if (which.contains("camera")) out.Key("camera").Value(camera_);
+    if (which.contains("camera_optics")) {  // the robot model's, read-only
+      const CameraSpec& c = model_.camera;
+      out.Key("camera_optics").BeginMap();
+      out.Key("width_px").Value(c.width_px).Key("height_px").Value(c.height_px);
+      out.Key("horizontal_fov").Value(c.horizontal_fov).Key("vertical_fov").Value(c.vertical_fov);
+      out.Key("period_ticks").Value(camera_period_ticks_);
+      out.Key("frame_period").Value(camera_period_ticks_ * Trial::kFramePeriod);
+      out.Key("source").Value(model_.source);
+      out.EndMap();
+    }
     if (which.contains("joint_limits")) {  // the model's, [deg] as kick keyframes are written
       out.Key("joint_limits").BeginMap();
       for (std::size_t j = 0; j < kNumMotionJoints; ++j) {
@@ -392,7 +430,12 @@ std::string LearningSession::Dispatch(const YAML::Node& request, const std::stri
       out.Key("yaw").Value(placement_.yaw).EndMap();
     }
   } else if (op == "set_params") {
-    OnlyKeys(request, {"physics", "robot", "gait", "kick", "kick_name"});
+    if (request["camera_optics"].IsDefined()) {
+      Fail("malformed", "camera_optics",
+           "read-only: the camera's size and fields of view are the robot model's (" +
+               model_.source + ")");
+    }
+    OnlyKeys(request, {"physics", "robot", "gait", "kick", "kick_name", "camera"});
     SetParams(request);
   } else if (op == "reset_params") {
     OnlyKeys(request, {});
@@ -452,6 +495,7 @@ void LearningSession::SetParams(const YAML::Node& request) {
   // Everything is checked before anything is committed.
   // Copies (YAML nodes share on copy): merged, checked, then rebound with reset().
   YAML::Node physics = YAML::Clone(physics_), gait = YAML::Clone(gait_), kick = YAML::Clone(kick_);
+  YAML::Node camera = YAML::Clone(camera_);
   std::string kick_name = kick_name_;
   double mass_scale = mass_scale_;
   if (request["physics"].IsDefined()) {
@@ -469,6 +513,12 @@ void LearningSession::SetParams(const YAML::Node& request) {
     if (!request["gait"].IsMap()) Fail("malformed", "gait", "expected an object of gait file keys");
     Merge(gait, request["gait"]);
     ParseGait(gait, "gait");
+  }
+  if (request["camera"].IsDefined()) {
+    if (!request["camera"].IsMap())
+      Fail("malformed", "camera", "expected an object of camera_model.yaml keys");
+    Merge(camera, request["camera"]);
+    ParseCamera(camera, "camera");
   }
   if (request["kick_name"].IsDefined()) {
     kick_name = String(request, "kick_name", "", "kick_name");
@@ -490,6 +540,7 @@ void LearningSession::SetParams(const YAML::Node& request) {
   physics_.reset(physics);
   gait_.reset(gait);
   kick_.reset(kick);
+  camera_.reset(camera);
   kick_name_ = kick_name;
   mass_scale_ = mass_scale;
 }
@@ -500,13 +551,12 @@ void LearningSession::RunTrial(const YAML::Node& request, const std::function<bo
   const std::string kind = String(request, "kind", "walk", "kind");
   const double seed = Number(request, "seed", 0, 0, 9007199254740991.0, "seed");
   if (seed != std::floor(seed)) Fail("out_of_range", "seed", "must be a whole number");
-  if (Bool(request, "cameras", false, "cameras")) {
-    Fail("unsupported", "cameras", "protocol 1 runs trials headless only (cameras: false)");
-  }
+  const bool cameras = Bool(request, "cameras", false, "cameras");
   const auto start = std::chrono::steady_clock::now();
   if (kind == "walk") {
-    WalkTrial(request, static_cast<std::uint64_t>(seed), cancelled, out);
+    WalkTrial(request, static_cast<std::uint64_t>(seed), cameras, cancelled, out);
   } else if (kind == "kick") {
+    if (cameras) Fail("unsupported", "cameras", "cameras are rendered in walk trials only");
     for (const char* key : {"seconds", "settle", "command"}) {
       if (request[key].IsDefined()) Fail("malformed", key, "not a key of a kick trial");
     }
@@ -518,7 +568,7 @@ void LearningSession::RunTrial(const YAML::Node& request, const std::function<bo
       .Value(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
-void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
+void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed, bool cameras,
                                 const std::function<bool()>& cancelled, JsonWriter& out) {
   if (request["timeout"].IsDefined()) Fail("malformed", "timeout", "not a key of a walk trial");
   const double seconds = Number(request, "seconds", 10, 0.008, limits_.max_walk_seconds, "seconds");
@@ -550,6 +600,12 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
   rig.setup().yaw = placement_.yaw + uniform(M_PI / 180);
   rig.setup().physics = physics;
   rig.setup().robot_mass_scale = mass_scale_;
+  // Headless unless asked: no renderer, no thread, nothing per frame.
+  std::unique_ptr<TrialCameras> camera;
+  if (cameras) {
+    camera = std::make_unique<TrialCameras>(root_, model_, ParseCamera(camera_, "camera"),
+                                            camera_period_ticks_, seed);
+  }
 
   const motion::MotionRequest walk = WalkRequest(command[0], command[1], command[2]);
   bool fell = false;
@@ -557,6 +613,7 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
   int frame = 0;
   auto step = [&](const motion::MotionRequest& r) {
     rig.Frame(r);
+    if (camera) camera->AfterFrame(rig.trial());
     if ((++frame & 15) == 0 && cancelled && cancelled()) throw Cancelled{};
     if (!fell && rig.trial().up_z() < 0.5) {
       fell = true;
@@ -619,6 +676,19 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed,
       .EndList();
   out.Key("ball").BeginList().Value(ball.x()).Value(ball.y()).EndList();
   out.EndMap();
+  if (camera) {
+    const CameraMeasures m = camera->Finish();
+    char digest[17];
+    std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(m.digest));
+    out.Key("cameras").BeginMap();
+    out.Key("frames").Value(m.frames).Key("period_ticks").Value(camera_period_ticks_);
+    out.Key("width_px").Value(m.width_px).Key("height_px").Value(m.height_px);
+    out.Key("digest").Value(digest).Key("mean_luminance").Value(m.mean_luminance);
+    out.Key("render_time").Value(m.render_seconds);
+    out.Key("render_time_per_frame")
+        .Value(m.frames > 0 ? m.render_seconds / static_cast<double>(m.frames) : 0.0);
+    out.EndMap();
+  }
 }
 
 void LearningSession::KickTrial(const YAML::Node& request, std::uint64_t seed, JsonWriter& out) {

@@ -4,8 +4,10 @@
 // parameters (physics, robot mass scale), controller parameters (the gait's
 // 20 parameters and the rest of a gait file, one kick itinerary) and the
 // scene's placement, and runs trials on them through the engine's own motion
-// loop on the physics (uchilsim/trial/motion_trial.h, itinerary_rig.h),
-// headless, each from a fresh world so a trial depends on its request alone.
+// loop on the physics (uchilsim/trial/motion_trial.h, itinerary_rig.h), each
+// from a fresh world so a trial depends on its request alone: headless, or
+// (walk trials with "cameras": true) with the robot's camera rendered through
+// the session's camera model (trial_cameras.h).
 //
 // Requires: the source tree (models/, config/). Provides: Handle(), one reply
 // line (JSON) per request line (JSON). Never throws on a request: a bad one
@@ -14,7 +16,9 @@
 // Parameters are kept as YAML trees (the files' own format, so get_params
 // returns what a gait file holds): set_params merges the client's partial
 // tree into a copy, parses the result with the files' strict readers
-// (ReadParams of PhysicsParams and Gait, ReadItinerary) and only then commits.
+// (ReadParams of PhysicsParams, Gait and CameraModelParams, ReadItinerary) and
+// only then commits. The camera's optics (size, fields of view) are the robot
+// model's (models/<model>/interface.yaml) and read-only here.
 //
 // Frames: W field (open carpet, 200 x 200 m), R the robot's start pose on the
 // carpet (x forward, y left). Units SI; angles in rad on the wire, except
@@ -62,7 +66,9 @@ class JsonWriter {
 };
 
 /// The protocol version this server speaks (docs/learning-protocol.md).
-inline constexpr int kLearningProtocolVersion = 1;
+inline constexpr int kLearningProtocolVersion = 2;
+/// The oldest version a client may ask for in hello: 2 only adds to 1.
+inline constexpr int kOldestLearningProtocolVersion = 1;
 
 struct LearningLimits {
   double max_walk_seconds = 600;  ///< [s] simulated, per walk trial
@@ -96,7 +102,7 @@ class LearningSession {
   void SetParams(const YAML::Node& request);
   void ResetParams();
   void RunTrial(const YAML::Node& request, const std::function<bool()>& cancelled, JsonWriter& out);
-  void WalkTrial(const YAML::Node& request, std::uint64_t seed,
+  void WalkTrial(const YAML::Node& request, std::uint64_t seed, bool cameras,
                  const std::function<bool()>& cancelled, JsonWriter& out);
   void KickTrial(const YAML::Node& request, std::uint64_t seed, JsonWriter& out);
   Placement ReadPlacement(const YAML::Node& node, const std::string& field) const;
@@ -106,7 +112,8 @@ class LearningSession {
   RobotModel model_;
   LearningLimits limits_;
   // The committed parameters, as the files' YAML trees.
-  YAML::Node physics_, gait_, kick_, shipped_physics_, shipped_gait_;
+  YAML::Node physics_, gait_, kick_, camera_, shipped_physics_, shipped_gait_, shipped_camera_;
+  int camera_period_ticks_ = 4;  ///< motion frames between camera frames (simulator.yaml)
   std::string kick_name_;
   double mass_scale_ = 1.0;
   Placement placement_;

@@ -28,11 +28,13 @@ class LearningSessionTest : public ::testing::Test {
 };
 
 TEST_F(LearningSessionTest, HelloTellsTheProtocolAndRefusesAnotherVersion) {
-  const YAML::Node ok = Ask(R"({"op": "hello", "id": 7, "version": 1})");
+  const YAML::Node ok = Ask(R"({"op": "hello", "id": 7, "version": 2})");
   EXPECT_TRUE(ok["ok"].as<bool>());
   EXPECT_EQ(ok["id"].as<int>(), 7);
   EXPECT_EQ(ok["protocol"].as<int>(), kLearningProtocolVersion);
-  const YAML::Node bad = Ask(R"({"op": "hello", "version": 2})");
+  EXPECT_TRUE(Ask(R"({"op": "hello", "version": 1})")["ok"].as<bool>())
+      << "2 only adds to 1: a client of protocol 1 is served";
+  const YAML::Node bad = Ask(R"({"op": "hello", "version": 3})");
   EXPECT_FALSE(bad["ok"].as<bool>());
   EXPECT_EQ(Field(bad), "version");
 }
@@ -66,7 +68,8 @@ TEST_F(LearningSessionTest, OutOfRangeValuesNameTheirField) {
   EXPECT_EQ(Field(Ask(R"({"op": "set_params", "kick_name": "../gaits/ers7"})")), "kick_name");
   EXPECT_EQ(Field(Ask(R"({"op": "reset", "placement": "nowhere"})")), "placement");
   EXPECT_EQ(Field(Ask(R"({"op": "reset", "placement": {"x": 500}})")), "placement.x");
-  EXPECT_EQ(Code(Ask(R"({"op": "trial", "cameras": true})")), "unsupported");
+  EXPECT_EQ(Code(Ask(R"({"op": "trial", "kind": "kick", "cameras": true})")), "unsupported");
+  EXPECT_EQ(Field(Ask(R"({"op": "trial", "cameras": "yes"})")), "cameras");
 }
 
 TEST_F(LearningSessionTest, SetParamsCommitsAllOrNothingAndGetParamsReadsThemBack) {
@@ -131,6 +134,71 @@ TEST_F(LearningSessionTest, ACancelledTrialLeavesNoReply) {
   const std::string reply = session_.Handle(
       R"({"op": "trial", "seconds": 30, "command": [0.3, 0, 0]})", [] { return true; });
   EXPECT_TRUE(reply.empty());
+}
+
+// Camera trials: the robot's camera (ERS-7: 208 x 160 px) rendered with OSMesa
+// every camera period through the session's camera model.
+
+TEST_F(LearningSessionTest, ACameraTrialRendersOneFrameEveryCameraPeriod) {
+  const YAML::Node optics = Ask(R"({"op": "get_params", "which": ["camera_optics"]})");
+  ASSERT_TRUE(optics["ok"].as<bool>()) << optics;
+  const int period = optics["camera_optics"]["period_ticks"].as<int>();
+  EXPECT_EQ(optics["camera_optics"]["width_px"].as<int>(), 208);
+  // 0.5 s standing (62 frames), no settling, 0.5 s measured (62 frames).
+  const YAML::Node r = Ask(
+      R"({"op": "trial", "seconds": 0.5, "settle": 0, "command": [0.2, 0, 0], "seed": 5, "cameras": true})");
+  ASSERT_TRUE(r["ok"].as<bool>()) << r;
+  const YAML::Node c = r["cameras"];
+  EXPECT_EQ(c["frames"].as<int>(), (62 + 62) / period);
+  EXPECT_EQ(c["width_px"].as<int>(), 208);
+  EXPECT_EQ(c["digest"].as<std::string>().size(), 16u);
+  EXPECT_GT(c["mean_luminance"].as<double>(), 10) << "the field is seen, not a black frame";
+  EXPECT_LT(c["mean_luminance"].as<double>(), 245);
+  EXPECT_GT(c["render_time"].as<double>(), 0);
+  EXPECT_GT(r["measures"]["forward_speed"].as<double>(), 0) << "the walk's measures as headless";
+  const YAML::Node headless = Ask(R"({"op": "trial", "seconds": 0.5, "settle": 0, "seed": 5})");
+  EXPECT_FALSE(headless["cameras"].IsDefined()) << "cameras: false (the default) renders nothing";
+}
+
+TEST_F(LearningSessionTest, CameraDigestsRepeatForOneSeedAndFollowTheCameraModel) {
+  const std::string trial =
+      R"({"op": "trial", "seconds": 0.3, "settle": 0, "command": [0.2, 0, 0.5], "seed": 8, "cameras": true})";
+  const std::string first = Ask(trial)["cameras"]["digest"].as<std::string>();
+  EXPECT_EQ(Ask(trial)["cameras"]["digest"].as<std::string>(), first) << "same seed, same images";
+  ASSERT_TRUE(Ask(R"({"op": "set_params", "camera": {"vignetting": {"strength": 0.6}}})")["ok"]
+                  .as<bool>());
+  const YAML::Node camera = Ask(R"({"op": "get_params", "which": ["camera"]})")["camera"];
+  EXPECT_DOUBLE_EQ(camera["vignetting"]["strength"].as<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(camera["noise"]["sigma"].as<double>(), 0.012) << "the rest kept";
+  const YAML::Node darker = Ask(trial)["cameras"];
+  EXPECT_NE(darker["digest"].as<std::string>(), first) << "another camera model, other images";
+  ASSERT_TRUE(Ask(R"({"op": "reset_params"})")["ok"].as<bool>());
+  EXPECT_EQ(Ask(trial)["cameras"]["digest"].as<std::string>(), first)
+      << "reset_params brings back the shipped camera model";
+  const std::string other_seed =
+      R"({"op": "trial", "seconds": 0.3, "settle": 0, "command": [0.2, 0, 0.5], "seed": 9, "cameras": true})";
+  EXPECT_NE(Ask(other_seed)["cameras"]["digest"].as<std::string>(), first);
+}
+
+TEST_F(LearningSessionTest, BadCameraParametersNameTheFieldAndCommitNothing) {
+  YAML::Node r = Ask(R"({"op": "set_params", "camera": {"blur": {"radius_px": 11}}})");
+  EXPECT_EQ(Code(r), "out_of_range");
+  EXPECT_EQ(Field(r), "camera.blur.radius_px");
+  r = Ask(R"({"op": "set_params", "camera": {"noise": {"sigmaa": 0.1}}})");
+  EXPECT_EQ(Code(r), "malformed");
+  EXPECT_EQ(Field(r), "camera.noise.sigmaa");
+  EXPECT_EQ(Field(Ask(R"({"op": "set_params", "camera": {"blur": {"kind": "motion"}}})")),
+            "camera.blur.kind");
+  EXPECT_EQ(Field(Ask(R"({"op": "set_params", "camera": {"color_cast": {"gains": [1, 1]}}})")),
+            "camera.color_cast.gains");
+  EXPECT_EQ(Field(Ask(R"({"op": "set_params", "camera": 3})")), "camera");
+  EXPECT_EQ(Field(Ask(R"({"op": "set_params", "camera_optics": {"width_px": 320}})")),
+            "camera_optics");
+  r = Ask(R"({"op": "set_params", "camera": {"noise": {"sigma": 0.05}, "vignetting": {"strength": 2}}})");
+  EXPECT_EQ(Field(r), "camera.vignetting.strength");
+  r = Ask(R"({"op": "get_params", "which": ["camera"]})");
+  EXPECT_DOUBLE_EQ(r["camera"]["noise"]["sigma"].as<double>(), 0.012) << "nothing committed";
+  EXPECT_TRUE(Ask(R"({"op": "status"})")["ok"].as<bool>()) << "the session goes on";
 }
 
 TEST(JsonWriterTest, WritesNestedValuesWithCommasAndEscapes) {
