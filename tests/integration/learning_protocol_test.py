@@ -1,7 +1,8 @@
 """The learning interface over TCP (docs/learning-protocol.md): every request type,
 errors for malformed, oversized and out-of-range requests while the server keeps
-serving, concurrent clients each with an instance of its own (and a refusal past
-the limit), and a client killed mid-trial leaving nothing behind."""
+serving, camera trials (frames, digests, the camera model as a parameter),
+concurrent clients each with an instance of its own (and a refusal past the
+limit), and a client killed mid-trial leaving nothing behind."""
 import json
 import os
 import socket
@@ -36,9 +37,9 @@ def every_request_type_is_answered():
     with server() as s:
         check(s.host == "127.0.0.1", f"binds loopback by default, got {s.host}")
         c = s.client()
-        check(c.hello["protocol"] == 1 and c.hello["model"] == "ERS-7", c.hello)
+        check(c.hello["protocol"] == 2 and c.hello["model"] == "ERS-7", c.hello)
         params = c.request("get_params")
-        for key in ("physics", "robot", "gait", "kick", "placement"):
+        for key in ("physics", "robot", "gait", "kick", "placement", "camera", "camera_optics"):
             check(key in params, f"get_params has {key}")
         check(params["gait"]["locus_length"] > 0 and len(params["gait"]["front"]["operation_point"]) == 3,
               "the gait's 20 parameters, as the gait file has them")
@@ -82,6 +83,9 @@ def bad_requests_get_errors_naming_the_field_and_the_server_keeps_serving():
             (b'{"op": "set_params", "kick": {"keyframes": [[10, 999]]}}\n', "malformed", "kick.keyframes[0]"),
             (b'{"op": "teleport"}\n', "unknown_op", "op"),
             (b'{"op": "hello", "version": 7}\n', "unsupported", "version"),
+            (b'{"op": "set_params", "camera": {"noise": {"sigma": 5}}}\n', "out_of_range", "camera.noise.sigma"),
+            (b'{"op": "set_params", "camera": {"blurr": {}}}\n', "malformed", "camera.blurr"),
+            (b'{"op": "trial", "kind": "kick", "cameras": true}\n', "unsupported", "cameras"),
             (b'{"op": "trial", "kind": "walk", "command": [0, 0, 1000]}\n', "out_of_range", "command[2]"),
             (b"{" + b" " * 200000 + b"}\n", "too_large", "request"),
         ]
@@ -93,6 +97,30 @@ def bad_requests_get_errors_naming_the_field_and_the_server_keeps_serving():
         check(reply["ok"] and reply["id"] == "still-here", "the same connection still serves")
         c = s.client()
         check(c.request("status")["ok"], "and so does a new one")
+
+
+def camera_trials_render_frames_that_follow_the_seed_and_the_camera_model():
+    with server() as s:
+        c = s.client()
+        check(c.request("hello", version=1)["protocol"] == 2, "a protocol-1 client is still served")
+        period = c.request("get_params", which=["camera_optics"])["camera_optics"]["period_ticks"]
+        trial = {"seconds": 0.5, "settle": 0, "command": [0.25, 0, 0], "seed": 3}
+        measures, cams = c.camera_trial(**trial)
+        check(cams["frames"] == (62 + 62) // period, f"a frame every {period} motion frames: {cams}")
+        check(10 < cams["mean_luminance"] < 245 and cams["render_time"] > 0, cams)
+        headless = c.request("trial", **trial)
+        check("cameras" not in headless and headless["measures"]["distance"] == measures["distance"],
+              "headless by default, and the cameras do not change the walk")
+        check(c.camera_trial(**trial)[1]["digest"] == cams["digest"], "same seed, same digest")
+        c.request("set_params", camera={"noise": {"sigma": 0.03}})
+        check(c.request("get_params", which=["camera"])["camera"]["noise"]["sigma"] == 0.03, "the camera model is set")
+        changed = c.camera_trial(**trial)[1]["digest"]
+        check(changed != cams["digest"], "a changed camera model changes the digest")
+        bad = c.request("set_params", check=False, camera={"blur": {"radius_px": 50}})
+        check(not bad["ok"] and bad["error"]["field"] == "camera.blur.radius_px", bad)
+        check(c.camera_trial(**trial)[1]["digest"] == changed, "a refused set_params commits nothing")
+        c.request("reset_params")
+        check(c.camera_trial(**trial)[1]["digest"] == cams["digest"], "reset_params restores the camera model")
 
 
 def concurrent_clients_each_have_their_own_instance_and_one_more_is_refused():
@@ -141,5 +169,6 @@ def a_client_killed_mid_trial_leaves_nothing_behind():
 if __name__ == "__main__":
     main([every_request_type_is_answered,
           bad_requests_get_errors_naming_the_field_and_the_server_keeps_serving,
+          camera_trials_render_frames_that_follow_the_seed_and_the_camera_model,
           concurrent_clients_each_have_their_own_instance_and_one_more_is_refused,
           a_client_killed_mid_trial_leaves_nothing_behind])

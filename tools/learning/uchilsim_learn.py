@@ -27,7 +27,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-PROTOCOL = 1
+PROTOCOL = 2  # cameras in walk trials and the camera model as a parameter (1 still served)
 
 
 def default_binary():
@@ -79,6 +79,16 @@ class Client:
             return self.request("trial", **job["trial"])
         except ServerError as e:
             return {"ok": False, "error": e.error}
+
+    def camera_trial(self, **trial):
+        """A walk trial with the robot's camera rendered: (measures, camera measures).
+
+        The camera measures: frames, period_ticks, width_px, height_px, digest
+        (hex, of every frame's YUV bytes), mean_luminance, render_time [s],
+        render_time_per_frame [s]. The camera model is set with
+        request("set_params", camera={...}) (config/defaults/camera_model.yaml's keys)."""
+        reply = self.request("trial", **{"kind": "walk", **trial, "cameras": True})
+        return reply["measures"], reply["cameras"]
 
     def close(self):
         try:

@@ -25,7 +25,7 @@ Usage: uchilsim-learn [options]
   --max-request-bytes N   longest request line (default 65536)
   --help              this text
 
-Prints "listening on IP:PORT protocol 1" once ready; serves until SIGINT or SIGTERM.
+Prints "listening on IP:PORT protocol 2" once ready; serves until SIGINT or SIGTERM.
 Exit status 0, 2 for bad options or files.
 )USAGE";
 
