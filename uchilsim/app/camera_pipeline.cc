@@ -63,6 +63,16 @@ void CameraPipeline::Close() {
   if (video_) video_->Close();
 }
 
+void CameraPipeline::Restart(const CameraModelParams& camera_model, uint64_t seed) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return !busy_; });
+  // The render thread waits for busy_ under the mutex: these are not touched meanwhile.
+  setup_.camera_model = camera_model;
+  setup_.seed = seed;
+  camera_model_ = std::make_unique<CameraModel>(camera_model);
+  rng_.seed(seed);
+}
+
 double CameraPipeline::render_seconds() {
   std::lock_guard lock(mutex_);
   return render_seconds_;

@@ -93,6 +93,10 @@ class CameraPipeline {
   void Collect(std::vector<uchile_msgs::camera_frame_t>* frames, std::vector<bool>* exposed);
   /// Finishes the video (also done by the destructor).
   void Close();
+  /// Starts over with another camera model and noise seed, keeping the scene
+  /// (the renderer and its bodies): frames rendered after it are those of a
+  /// pipeline made with them. Call between frames (after Collect). Allocates.
+  void Restart(const CameraModelParams& camera_model, uint64_t seed);
   /// [s] wall time the render thread has spent rendering so far (camera
   /// frames, the camera model, YUV, video frames): a figure, not simulated time.
   double render_seconds();

@@ -312,13 +312,16 @@ LearningSession::LearningSession(const fs::path& root, const std::string& model,
   shipped_gait_.reset(LoadTree(root / "config/gaits" / (ModelFolder(model) + ".yaml")));
   const auto camera_file = config.Find("camera_model");
   shipped_camera_.reset(camera_file ? LoadTree(*camera_file) : YAML::Node(YAML::NodeType::Map));
-  camera_period_ticks_ = LoadParams<SimulatorParams>(config, "simulator", nullptr).camera_period_ticks;
+  camera_period_ticks_ =
+      LoadParams<SimulatorParams>(config, "simulator", nullptr).camera_period_ticks;
   // What the server starts from must itself pass the readers (a bad shipped file fails at start).
   ParsePhysics(shipped_physics_, "physics");
   ParseGait(shipped_gait_, "gait");
   ParseCamera(shipped_camera_, "camera");
   ResetParams();
 }
+
+LearningSession::~LearningSession() = default;
 
 void LearningSession::ResetParams() {
   // Node::reset rebinds; operator= would write into the node shared with others.
@@ -603,7 +606,9 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed, b
   // Headless unless asked: no renderer, no thread, nothing per frame.
   std::unique_ptr<TrialCameras> camera;
   if (cameras) {
-    camera = std::make_unique<TrialCameras>(root_, model_, ParseCamera(camera_, "camera"),
+    const CameraModelParams camera_model = ParseCamera(camera_, "camera");
+    if (!camera_pipeline_) camera_pipeline_ = MakeTrialCameraPipeline(root_, model_);
+    camera = std::make_unique<TrialCameras>(*camera_pipeline_, model_, camera_model,
                                             camera_period_ticks_, seed);
   }
 

@@ -31,12 +31,15 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/robot_model.h"
 
 namespace uchile::sim {
+
+class CameraPipeline;
 
 /// A small JSON writer: values in order, commas and quoting done for you.
 class JsonWriter {
@@ -81,6 +84,9 @@ class LearningSession {
   /// Loads the shipped gait and kicks of `model` from `root`; throws ConfigError.
   LearningSession(const std::filesystem::path& root, const std::string& model,
                   const LearningLimits& limits);
+  ~LearningSession();
+  LearningSession(const LearningSession&) = delete;
+  LearningSession& operator=(const LearningSession&) = delete;
 
   /// Answers one request line. `cancelled` is polled during trials (the
   /// client hung up): the trial is abandoned and the reply is empty.
@@ -120,6 +126,9 @@ class LearningSession {
   std::map<std::string, Placement> saved_;
   bool closing_ = false;
   std::int64_t trials_run_ = 0;
+  /// The robot camera's renderer (OSMesa) and scene, made by the first camera
+  /// trial and kept for the next ones; none while trials are headless.
+  std::unique_ptr<CameraPipeline> camera_pipeline_;
 };
 
 /// The error a request earns: `field` names the request key it is about.

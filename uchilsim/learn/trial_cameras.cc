@@ -27,11 +27,8 @@ void Fnv1a(const std::vector<std::vector<std::uint8_t>>& plane, std::uint64_t* h
 
 }  // namespace
 
-TrialCameras::TrialCameras(const std::filesystem::path& root, const RobotModel& model,
-                           const CameraModelParams& camera_model, int period_ticks,
-                           std::uint64_t seed)
-    : period_ticks_(period_ticks), exposure_time_(model.camera.default_exposure_time) {
-  if (period_ticks_ < 1) throw ConfigError("simulator: camera_period_ticks: must be >= 1");
+std::unique_ptr<CameraPipeline> MakeTrialCameraPipeline(const std::filesystem::path& root,
+                                                        const RobotModel& model) {
   const FieldSpec field = FieldSpec::Load(root / "models/field/field_2005.yaml");
   CameraPipelineSetup setup;
   setup.field = BuildFieldDescription(field);
@@ -40,12 +37,31 @@ TrialCameras::TrialCameras(const std::filesystem::path& root, const RobotModel& 
   setup.robots.push_back({"blue1", Eigen::Vector4d(0.2, 0.3, 1.0, 1)});  // the match's blue jacket
   setup.camera_link = CameraLink(setup.robot);
   setup.camera = model.camera;
-  setup.camera_model = camera_model;
-  setup.seed = seed ^ 0x9e3779b97f4a7c15ULL;  // a stream of its own, as in a match
-  pipeline_ = std::make_unique<CameraPipeline>(std::move(setup));
+  setup.camera_model = CameraModelParams::Identity();  // each trial restarts it with its own
+  return std::make_unique<CameraPipeline>(std::move(setup));
+}
+
+TrialCameras::TrialCameras(CameraPipeline& pipeline, const RobotModel& model,
+                           const CameraModelParams& camera_model, int period_ticks,
+                           std::uint64_t seed)
+    : period_ticks_(period_ticks),
+      exposure_time_(model.camera.default_exposure_time),
+      pipeline_(pipeline) {
+  if (period_ticks_ < 1) throw ConfigError("simulator: camera_period_ticks: must be >= 1");
+  pipeline_.Restart(camera_model,
+                    seed ^ 0x9e3779b97f4a7c15ULL);  // a stream of its own, as in a match
+  render_seconds_at_start_ = pipeline_.render_seconds();
   snapshot_.robots.resize(1);
   measures_.width_px = model.camera.width_px;
   measures_.height_px = model.camera.height_px;
+}
+
+TrialCameras::~TrialCameras() {
+  if (!pending_) return;
+  try {
+    pipeline_.Collect(&frames_, &exposed_);
+  } catch (...) {  // the trial is abandoned already; a render error has nobody to go to
+  }
 }
 
 void TrialCameras::AfterFrame(Trial& trial) {
@@ -68,13 +84,13 @@ void TrialCameras::AfterFrame(Trial& trial) {
   const Eigen::Matrix3d R = sensors.X_WB.linear();
   frame.body_roll = static_cast<float>(std::atan2(R(2, 1), R(2, 2)));
   frame.body_pitch = static_cast<float>(std::atan2(-R(2, 0), std::hypot(R(2, 1), R(2, 2))));
-  pipeline_->Submit(&snapshot_);
+  pipeline_.Submit(&snapshot_);
   pending_ = true;
 }
 
 void TrialCameras::Collect() {
-  pipeline_->Collect(&frames_, &exposed_);
-  pending_ = false;
+  pending_ = false;  // first: a render error leaves nothing pending
+  pipeline_.Collect(&frames_, &exposed_);
   if (exposed_.empty() || !exposed_[0]) return;
   const uchile_msgs::camera_frame_t& frame = frames_[0];
   Fnv1a(frame.y, &measures_.digest);
@@ -90,10 +106,10 @@ void TrialCameras::Collect() {
 
 CameraMeasures TrialCameras::Finish() {
   if (pending_) Collect();
-  const double pixels = static_cast<double>(measures_.frames) * measures_.width_px *
-                        measures_.height_px;
+  const double pixels =
+      static_cast<double>(measures_.frames) * measures_.width_px * measures_.height_px;
   measures_.mean_luminance = pixels > 0 ? luminance_sum_ / pixels : 0;
-  measures_.render_seconds = pipeline_->render_seconds();
+  measures_.render_seconds = pipeline_.render_seconds() - render_seconds_at_start_;
   return measures_;
 }
 

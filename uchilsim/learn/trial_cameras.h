@@ -18,11 +18,16 @@
 // open carpet, whose centre is the field's centre spot; the picture is the
 // field's wherever the robot walks (beyond it, the background).
 //
+// The pipeline (its OSMesa context and the scene, about 0.1 s to make) is made
+// once by MakeTrialCameraPipeline and kept by the caller for every camera
+// trial; each TrialCameras restarts it with the trial's camera model and seed.
+//
 // Determinism: a frame depends on the world at its exposure and on the camera
-// model's generator, seeded from `seed`: one trial gives one digest.
-// Errors: the constructor throws ConfigError or std::runtime_error (a file or
-// mesh that cannot be read, OSMesa failing); AfterFrame and Finish rethrow a
-// render error.
+// model's generator, seeded from `seed`: one trial gives one digest, whether
+// the pipeline is new or has rendered other trials.
+// Errors: MakeTrialCameraPipeline throws ConfigError or std::runtime_error (a
+// file or mesh that cannot be read, OSMesa failing); AfterFrame and Finish
+// rethrow a render error.
 
 #include <cstdint>
 #include <filesystem>
@@ -47,11 +52,22 @@ struct CameraMeasures {
   double render_seconds = 0;  ///< [s] wall time on the pipeline's thread
 };
 
+/// The camera pipeline for one robot of `model` (its URDF, camera link and
+/// CameraSpec) on the 2005 field; `root` the source tree.
+std::unique_ptr<CameraPipeline> MakeTrialCameraPipeline(const std::filesystem::path& root,
+                                                        const RobotModel& model);
+
 class TrialCameras {
  public:
-  /// `model` the robot's (its URDF, camera link and CameraSpec); `root` the source tree.
-  TrialCameras(const std::filesystem::path& root, const RobotModel& model,
+  /// Restarts `pipeline` (from MakeTrialCameraPipeline for `model`) with
+  /// `camera_model` and a noise stream drawn from `seed`.
+  TrialCameras(CameraPipeline& pipeline, const RobotModel& model,
                const CameraModelParams& camera_model, int period_ticks, std::uint64_t seed);
+  /// Collects a frame still being rendered (a trial abandoned mid-way), so the
+  /// pipeline is ready for the next trial.
+  ~TrialCameras();
+  TrialCameras(const TrialCameras&) = delete;
+  TrialCameras& operator=(const TrialCameras&) = delete;
 
   /// After each motion frame of `trial`: exposes a frame on every period_ticks-th.
   void AfterFrame(Trial& trial);
@@ -66,8 +82,9 @@ class TrialCameras {
   bool pending_ = false;
   double exposure_time_ = 0;
   double luminance_sum_ = 0;
+  double render_seconds_at_start_ = 0;
   CameraMeasures measures_;
-  std::unique_ptr<CameraPipeline> pipeline_;
+  CameraPipeline& pipeline_;
   WorldSnapshot snapshot_;
   std::vector<uchile_msgs::camera_frame_t> frames_;
   std::vector<bool> exposed_;

@@ -164,9 +164,13 @@ TEST_F(LearningSessionTest, CameraDigestsRepeatForOneSeedAndFollowTheCameraModel
   const std::string trial =
       R"({"op": "trial", "seconds": 0.3, "settle": 0, "command": [0.2, 0, 0.5], "seed": 8, "cameras": true})";
   const std::string first = Ask(trial)["cameras"]["digest"].as<std::string>();
-  EXPECT_EQ(Ask(trial)["cameras"]["digest"].as<std::string>(), first) << "same seed, same images";
-  ASSERT_TRUE(Ask(R"({"op": "set_params", "camera": {"vignetting": {"strength": 0.6}}})")["ok"]
-                  .as<bool>());
+  EXPECT_EQ(Ask(trial)["cameras"]["digest"].as<std::string>(), first)
+      << "same seed, same images (from the session's renderer, made by the first)";
+  EXPECT_TRUE(session_.Handle(trial, [] { return true; }).empty()) << "abandoned mid-frame";
+  EXPECT_EQ(Ask(trial)["cameras"]["digest"].as<std::string>(), first)
+      << "an abandoned camera trial leaves nothing behind in the renderer";
+  ASSERT_TRUE(
+      Ask(R"({"op": "set_params", "camera": {"vignetting": {"strength": 0.6}}})")["ok"].as<bool>());
   const YAML::Node camera = Ask(R"({"op": "get_params", "which": ["camera"]})")["camera"];
   EXPECT_DOUBLE_EQ(camera["vignetting"]["strength"].as<double>(), 0.6);
   EXPECT_DOUBLE_EQ(camera["noise"]["sigma"].as<double>(), 0.012) << "the rest kept";
@@ -194,7 +198,8 @@ TEST_F(LearningSessionTest, BadCameraParametersNameTheFieldAndCommitNothing) {
   EXPECT_EQ(Field(Ask(R"({"op": "set_params", "camera": 3})")), "camera");
   EXPECT_EQ(Field(Ask(R"({"op": "set_params", "camera_optics": {"width_px": 320}})")),
             "camera_optics");
-  r = Ask(R"({"op": "set_params", "camera": {"noise": {"sigma": 0.05}, "vignetting": {"strength": 2}}})");
+  r = Ask(
+      R"({"op": "set_params", "camera": {"noise": {"sigma": 0.05}, "vignetting": {"strength": 2}}})");
   EXPECT_EQ(Field(r), "camera.vignetting.strength");
   r = Ask(R"({"op": "get_params", "which": ["camera"]})");
   EXPECT_DOUBLE_EQ(r["camera"]["noise"]["sigma"].as<double>(), 0.012) << "nothing committed";
