@@ -1,5 +1,6 @@
 #include "uchilsim/app/camera_pipeline.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <utility>
 
@@ -62,6 +63,21 @@ void CameraPipeline::Close() {
   if (video_) video_->Close();
 }
 
+void CameraPipeline::Restart(const CameraModelParams& camera_model, uint64_t seed) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return !busy_; });
+  // The render thread waits for busy_ under the mutex: these are not touched meanwhile.
+  setup_.camera_model = camera_model;
+  setup_.seed = seed;
+  camera_model_ = std::make_unique<CameraModel>(camera_model);
+  rng_.seed(seed);
+}
+
+double CameraPipeline::render_seconds() {
+  std::lock_guard lock(mutex_);
+  return render_seconds_;
+}
+
 void CameraPipeline::Loop() {
   try {
     RendererOptions options;
@@ -93,12 +109,15 @@ void CameraPipeline::Loop() {
     if (stop_) break;
     lock.unlock();
     std::exception_ptr error;
+    const auto start = std::chrono::steady_clock::now();
     try {
       Render();
     } catch (...) {
       error = std::current_exception();
     }
+    const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
     lock.lock();
+    render_seconds_ += spent.count();
     error_ = error;
     busy_ = false;
     changed_.notify_all();
