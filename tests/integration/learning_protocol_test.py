@@ -85,7 +85,7 @@ def bad_requests_get_errors_naming_the_field_and_the_server_keeps_serving():
             (b'{"op": "hello", "version": 7}\n', "unsupported", "version"),
             (b'{"op": "set_params", "camera": {"noise": {"sigma": 5}}}\n', "out_of_range", "camera.noise.sigma"),
             (b'{"op": "set_params", "camera": {"blurr": {}}}\n', "malformed", "camera.blurr"),
-            (b'{"op": "trial", "kind": "kick", "cameras": true}\n', "unsupported", "cameras"),
+            (b'{"op": "trial", "kind": "kick", "cameras": 1}\n', "malformed", "cameras"),
             (b'{"op": "trial", "kind": "walk", "command": [0, 0, 1000]}\n', "out_of_range", "command[2]"),
             (b"{" + b" " * 200000 + b"}\n", "too_large", "request"),
         ]

@@ -559,11 +559,10 @@ void LearningSession::RunTrial(const YAML::Node& request, const std::function<bo
   if (kind == "walk") {
     WalkTrial(request, static_cast<std::uint64_t>(seed), cameras, cancelled, out);
   } else if (kind == "kick") {
-    if (cameras) Fail("unsupported", "cameras", "cameras are rendered in walk trials only");
     for (const char* key : {"seconds", "settle", "command"}) {
       if (request[key].IsDefined()) Fail("malformed", key, "not a key of a kick trial");
     }
-    KickTrial(request, static_cast<std::uint64_t>(seed), out);
+    KickTrial(request, static_cast<std::uint64_t>(seed), cameras, out);
   } else {
     Fail("out_of_range", "kind", "walk or kick, got '" + kind + "'");
   }
@@ -603,14 +602,7 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed, b
   rig.setup().yaw = placement_.yaw + uniform(M_PI / 180);
   rig.setup().physics = physics;
   rig.setup().robot_mass_scale = mass_scale_;
-  // Headless unless asked: no renderer, no thread, nothing per frame.
-  std::unique_ptr<TrialCameras> camera;
-  if (cameras) {
-    const CameraModelParams camera_model = ParseCamera(camera_, "camera");
-    if (!camera_pipeline_) camera_pipeline_ = MakeTrialCameraPipeline(root_, model_);
-    camera = std::make_unique<TrialCameras>(*camera_pipeline_, model_, camera_model,
-                                            camera_period_ticks_, seed);
-  }
+  std::unique_ptr<TrialCameras> camera = MakeCameras(cameras, seed);
 
   const motion::MotionRequest walk = WalkRequest(command[0], command[1], command[2]);
   bool fell = false;
@@ -681,22 +673,31 @@ void LearningSession::WalkTrial(const YAML::Node& request, std::uint64_t seed, b
       .EndList();
   out.Key("ball").BeginList().Value(ball.x()).Value(ball.y()).EndList();
   out.EndMap();
-  if (camera) {
-    const CameraMeasures m = camera->Finish();
-    char digest[17];
-    std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(m.digest));
-    out.Key("cameras").BeginMap();
-    out.Key("frames").Value(m.frames).Key("period_ticks").Value(camera_period_ticks_);
-    out.Key("width_px").Value(m.width_px).Key("height_px").Value(m.height_px);
-    out.Key("digest").Value(digest).Key("mean_luminance").Value(m.mean_luminance);
-    out.Key("render_time").Value(m.render_seconds);
-    out.Key("render_time_per_frame")
-        .Value(m.frames > 0 ? m.render_seconds / static_cast<double>(m.frames) : 0.0);
-    out.EndMap();
-  }
+  if (camera) WriteCameraMeasures(camera->Finish(), out);
 }
 
-void LearningSession::KickTrial(const YAML::Node& request, std::uint64_t seed, JsonWriter& out) {
+std::unique_ptr<TrialCameras> LearningSession::MakeCameras(bool cameras, std::uint64_t seed) {
+  // Headless unless asked: no renderer, no thread, nothing per frame.
+  if (!cameras) return nullptr;
+  const CameraModelParams camera_model = ParseCamera(camera_, "camera");
+  if (!camera_pipeline_) camera_pipeline_ = MakeTrialCameraPipeline(root_, model_);
+  return std::make_unique<TrialCameras>(*camera_pipeline_, model_, camera_model, camera_period_ticks_, seed);
+}
+
+void LearningSession::WriteCameraMeasures(const CameraMeasures& m, JsonWriter& out) const {
+  char digest[17];
+  std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(m.digest));
+  out.Key("cameras").BeginMap();
+  out.Key("frames").Value(m.frames).Key("period_ticks").Value(camera_period_ticks_);
+  out.Key("width_px").Value(m.width_px).Key("height_px").Value(m.height_px);
+  out.Key("digest").Value(digest).Key("mean_luminance").Value(m.mean_luminance);
+  out.Key("render_time").Value(m.render_seconds);
+  out.Key("render_time_per_frame")
+      .Value(m.frames > 0 ? m.render_seconds / static_cast<double>(m.frames) : 0.0);
+  out.EndMap();
+}
+
+void LearningSession::KickTrial(const YAML::Node& request, std::uint64_t seed, bool cameras, JsonWriter& out) {
   const double timeout = Number(request, "timeout", 8.0, 0.5, limits_.max_kick_timeout, "timeout");
   const motion::Itinerary kick = ParseKick(kick_, model_, "kick");
   const motion::Itinerary stand = motion::LoadItinerary(
@@ -707,6 +708,8 @@ void LearningSession::KickTrial(const YAML::Node& request, std::uint64_t seed, J
   setup.physics = ParsePhysics(physics_, "physics");
   setup.robot_mass_scale = mass_scale_;
   ItineraryRig rig(setup, stand);
+  std::unique_ptr<TrialCameras> camera = MakeCameras(cameras, seed);
+  if (camera) rig.observer = [&camera](Trial& trial) { camera->AfterFrame(trial); };
   const KickResult r = rig.Kick(kick, seed, timeout);
   const Eigen::Vector2d moved_R =
       r.distance * Eigen::Vector2d(std::cos(r.direction), std::sin(r.direction));
@@ -718,6 +721,7 @@ void LearningSession::KickTrial(const YAML::Node& request, std::uint64_t seed, J
   out.Key("target_direction").Value(kick.kick->direction);
   out.Key("time").Value(r.time);
   out.EndMap();
+  if (camera) WriteCameraMeasures(camera->Finish(), out);
 }
 
 }  // namespace uchile::sim

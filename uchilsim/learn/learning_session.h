@@ -40,6 +40,8 @@
 namespace uchile::sim {
 
 class CameraPipeline;
+class TrialCameras;
+struct CameraMeasures;
 
 /// A small JSON writer: values in order, commas and quoting done for you.
 class JsonWriter {
@@ -110,7 +112,10 @@ class LearningSession {
   void RunTrial(const YAML::Node& request, const std::function<bool()>& cancelled, JsonWriter& out);
   void WalkTrial(const YAML::Node& request, std::uint64_t seed, bool cameras,
                  const std::function<bool()>& cancelled, JsonWriter& out);
-  void KickTrial(const YAML::Node& request, std::uint64_t seed, JsonWriter& out);
+  void KickTrial(const YAML::Node& request, std::uint64_t seed, bool cameras, JsonWriter& out);
+  /// The trial's cameras (null when headless), on the session's pipeline.
+  std::unique_ptr<TrialCameras> MakeCameras(bool cameras, std::uint64_t seed);
+  void WriteCameraMeasures(const CameraMeasures& measures, JsonWriter& out) const;
   Placement ReadPlacement(const YAML::Node& node, const std::string& field) const;
 
   std::filesystem::path root_;

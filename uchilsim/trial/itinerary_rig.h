@@ -86,8 +86,9 @@ class ItineraryRig {
                     double hold = 1.0);
 
   double stand_height() const { return stand_height_; }
-  /// Called after every frame of a kick or get-up (tracing while tuning).
-  std::function<void(const Trial&)> observer;
+  /// Called after every frame of a kick or get-up (tracing while tuning, a
+  /// learning trial's cameras).
+  std::function<void(Trial&)> observer;
 
  private:
   JointArray<double> StandPosture() const;

@@ -68,7 +68,6 @@ TEST_F(LearningSessionTest, OutOfRangeValuesNameTheirField) {
   EXPECT_EQ(Field(Ask(R"({"op": "set_params", "kick_name": "../gaits/ers7"})")), "kick_name");
   EXPECT_EQ(Field(Ask(R"({"op": "reset", "placement": "nowhere"})")), "placement");
   EXPECT_EQ(Field(Ask(R"({"op": "reset", "placement": {"x": 500}})")), "placement.x");
-  EXPECT_EQ(Code(Ask(R"({"op": "trial", "kind": "kick", "cameras": true})")), "unsupported");
   EXPECT_EQ(Field(Ask(R"({"op": "trial", "cameras": "yes"})")), "cameras");
 }
 
@@ -158,6 +157,20 @@ TEST_F(LearningSessionTest, ACameraTrialRendersOneFrameEveryCameraPeriod) {
   EXPECT_GT(r["measures"]["forward_speed"].as<double>(), 0) << "the walk's measures as headless";
   const YAML::Node headless = Ask(R"({"op": "trial", "seconds": 0.5, "settle": 0, "seed": 5})");
   EXPECT_FALSE(headless["cameras"].IsDefined()) << "cameras: false (the default) renders nothing";
+}
+
+TEST_F(LearningSessionTest, AKickTrialWithCamerasRendersTheKickAndMeasuresTheSame) {
+  const std::string trial = R"({"op": "trial", "kind": "kick", "seed": 3, "timeout": 2, "cameras": true})";
+  const YAML::Node r = Ask(trial);
+  ASSERT_TRUE(r["ok"].as<bool>()) << r;
+  const YAML::Node c = r["cameras"];
+  EXPECT_GT(c["frames"].as<int>(), 2 / 0.008 / 4 / 2) << "a frame every camera period of the kick";
+  EXPECT_GT(c["mean_luminance"].as<double>(), 10);
+  EXPECT_EQ(Ask(trial)["cameras"]["digest"].as<std::string>(), c["digest"].as<std::string>());
+  const YAML::Node headless = Ask(R"({"op": "trial", "kind": "kick", "seed": 3, "timeout": 2})");
+  EXPECT_FALSE(headless["cameras"].IsDefined());
+  EXPECT_DOUBLE_EQ(headless["measures"]["ball_distance"].as<double>(), r["measures"]["ball_distance"].as<double>())
+      << "rendering does not change the physics";
 }
 
 TEST_F(LearningSessionTest, CameraDigestsRepeatForOneSeedAndFollowTheCameraModel) {
