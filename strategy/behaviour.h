@@ -48,6 +48,7 @@ enum class Condition : std::int8_t {
   kBallUnreachable,  ///< goalie: the previous one is false and no kick is under way
   kCanGoToBall,      ///< field player: clearly closest, or closest and nobody else goes
   kAnotherPlayerGoesToBall,  ///< field player: the previous one is false and no kick is under way
+  kBallStillNear,    ///< field player looking to the objective: it sees the ball still near (the kick was stopped)
 };
 const char* ConditionName(Condition condition);
 

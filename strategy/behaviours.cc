@@ -75,11 +75,15 @@ void Behaviours::Reset() {
 // ---- fields ---------------------------------------------------------------
 
 void Behaviours::AddBorders(PotentialField* f) const {
+  // Each line runs on beyond the corners: near the end of a line its force
+  // points along it, to the end, and two lines ending at a corner would hold
+  // a robot there (decision 0009).
   const double x = field_.length / 2, y = field_.width / 2, w = params_.border_weight;
-  f->segments.push_back({{-x, -y}, {x, -y}, w});
-  f->segments.push_back({{-x, y}, {x, y}, w});
-  f->segments.push_back({{-x, -y}, {-x, y}, w});
-  f->segments.push_back({{x, -y}, {x, y}, w});
+  const double e = params_.border_extension;
+  f->segments.push_back({{-x - e, -y}, {x + e, -y}, w});
+  f->segments.push_back({{-x - e, y}, {x + e, y}, w});
+  f->segments.push_back({{-x, -y - e}, {-x, y + e}, w});
+  f->segments.push_back({{x, -y - e}, {x, y + e}, w});
 }
 
 void Behaviours::AddTeammates(const WorldModel& world, PotentialField* f) const {
@@ -124,7 +128,10 @@ PotentialField Behaviours::PositioningField(const WorldModel& world, Role role,
       const Eigen::Vector2d u = Unit(p_W_ball - own_goal, {1, 0});
       const double out_of_area = field_.penalty_area_depth + params_.area_clearance;
       const double length = std::max(out_of_area + 0.05, params_.defender_line_fraction * (p_W_ball - own_goal).norm());
-      f.segments.push_back({own_goal + out_of_area * u, own_goal + length * u, params_.position_object_weight});
+      // The line pulls as a whole (its weight per metre spread over it): a
+      // ball near the goal makes it short, not weak.
+      const double weight = params_.position_object_weight / std::max(length - out_of_area, 0.2);
+      f.segments.push_back({own_goal + out_of_area * u, own_goal + length * u, weight});
       break;
     }
     case Role::kSupportingAttacker: {  // the player balancer: behind the ball, on the other wing
@@ -366,6 +373,9 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
       if (distance < params_.near_distance && behind < params_.align_cone) enter(Stage::kLineUp);
       break;
   }
+  // Before the opponent goal a ball in front is walked in: no stop to kick in the crowd there.
+  const bool before_goal = at_goal && (p_W_kick_target - ball_W).norm() < params_.push_goal_distance;
+  if (before_goal && pushable && (stage_ == Stage::kApproach || stage_ == Stage::kLineUp)) enter(Stage::kPush);
 
   switch (stage_) {
     case Stage::kApproach: {
@@ -600,6 +610,7 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
 
   ParamReader& fields = reader.Child("fields");
   ReadInRange(fields, "border_weight", 0.0, 10.0, "", &p->border_weight);
+  ReadInRange(fields, "border_extension", 0.0, 50.0, "m", &p->border_extension);
   ReadInRange(fields, "teammate_weight", 0.0, 10.0, "", &p->teammate_weight);
   ReadInRange(fields, "area_weight", 0.0, 10.0, "", &p->area_weight);
   ReadInRange(fields, "ball_weight", -10.0, 0.0, "", &p->ball_weight);
@@ -632,6 +643,7 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "blocked_distance", 0.0, 2.0, "m", &p->blocked_distance);
   ReadInRange(kick, "blocked_time", 0.0, 60.0, "s", &p->blocked_time);
   ReadInRange(kick, "side_kick_angle", 0.0, 3.2, "rad", &p->side_kick_angle);
+  ReadInRange(kick, "push_goal_distance", 0.0, 5.0, "m", &p->push_goal_distance);
   ReadInRange(kick, "far_distance", 0.0, 20.0, "m", &p->far_distance);
   ReadInRange(kick, "far_heading_tolerance", 0.001, 1.5, "rad", &p->far_heading_tolerance);
   ReadInRange(kick, "goal_margin", 0.0, 1.0, "m", &p->goal_margin);

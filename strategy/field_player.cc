@@ -117,8 +117,13 @@ void FieldPlayer::Update(const WorldModel& world, Output* out) {
       }
       break;
     case FieldPlayerState::kLookingToObjective:
+      // Looking follows the ball to the target; a ball that stayed in front
+      // of the robot went nowhere to look at (decision 0009).
       if (world.time - entered_time_ >= params_.look_time) {
         Enter(FieldPlayerState::kSearchingBall, Condition::kAfterShortTime, world.time);
+      } else if (world.time - entered_time_ >= params_.still_near_time && world.ball_R_age < 0.2 &&
+                 world.p_R_ball.norm() < params_.still_near_distance) {
+        Enter(FieldPlayerState::kPositioning, Condition::kBallStillNear, world.time);
       }
       break;
   }
@@ -157,6 +162,8 @@ void ReadParams(ParamReader& reader, FieldPlayer::Params* params) {
   ReadInRange(reader, "going_margin", 0.0, 3.0, "m", &params->going_margin);
   ReadInRange(reader, "angle_weight", 0.0, 5.0, "m/rad", &params->angle_weight);
   ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);
+  ReadInRange(reader, "still_near_time", 0.0, 30.0, "s", &params->still_near_time);
+  ReadInRange(reader, "still_near_distance", 0.0, 5.0, "m", &params->still_near_distance);
   ReadInRange(reader, "ball_known_age", 0.0, 60.0, "s", &params->ball_known_age);
   ReadInRange(reader, "teammate_timeout", 0.0, 60.0, "s", &params->teammate_timeout);
   ReadInRange(reader, "localize_sigma", 0.0, 10.0, "m", &params->localize_sigma);

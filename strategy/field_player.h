@@ -54,6 +54,8 @@ class FieldPlayer {
     double angle_weight =
         0.20;  ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)
     double look_time = 2.0;  ///< [s] looking to objective before searching ("about two seconds")
+    double still_near_time = 0.5;      ///< [s] looking this long, a fresh own sighting (0.2 s) ...
+    double still_near_distance = 0.5;  ///< [m] ... of the ball this near ends the look
     double ball_known_age = 3.0;    ///< [s] a sighting this old still counts as knowing the ball
     double teammate_timeout = 1.0;  ///< [s] older team messages are ignored
     double localize_sigma =

@@ -60,6 +60,8 @@ const char* ConditionName(Condition condition) {
       return "can go to ball";
     case Condition::kAnotherPlayerGoesToBall:
       return "another player goes to ball";
+    case Condition::kBallStillNear:
+      return "ball still near";
   }
   return "?";
 }

@@ -250,6 +250,23 @@ TEST_F(FieldPlayerTest, LookingToObjectiveSearchesAfterAShortTimeAndNotBefore) {
   EXPECT_EQ(LastCondition(), Condition::kAfterShortTime);
 }
 
+TEST_F(FieldPlayerTest, LookingToObjectiveEndsWhenItsOwnFreshSightingHasTheBallStillNear) {
+  Reach(S::kLookingToObjective);
+  const double entered = player_.trace().back().time;
+  auto near = [&](double distance, double age) {
+    WorldModel w = Sees();
+    w.p_R_ball = {distance, 0};
+    w.ball_R_age = age;
+    return w;
+  };
+  EXPECT_EQ(Step(near(0.3, 0.0)), S::kLookingToObjective) << "not at once: the kick may still be on its way";
+  time_ = entered + 0.6;
+  EXPECT_EQ(Step(near(0.9, 0.0)), S::kLookingToObjective) << "a ball that went off is looked after";
+  EXPECT_EQ(Step(near(0.3, 1.0)), S::kLookingToObjective) << "an old sighting does not count";
+  EXPECT_EQ(Step(near(0.3, 0.0)), S::kPositioning);
+  EXPECT_EQ(LastCondition(), Condition::kBallStillNear);
+}
+
 // ---- localization help, trace, parameters ----
 
 TEST_F(FieldPlayerTest, AsksForLocalizationWhenUncertainExceptWhileGoingToBall) {
