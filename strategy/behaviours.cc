@@ -74,12 +74,13 @@ void Behaviours::Reset() {
 
 // ---- fields ---------------------------------------------------------------
 
-void Behaviours::AddBorders(PotentialField* f) const {
-  // Each line runs on beyond the corners: near the end of a line its force
-  // points along it, to the end, and two lines ending at a corner would hold
-  // a robot there (decision 0009).
+void Behaviours::AddBorders(PotentialField* f, bool run_on) const {
+  // Positioning, each line runs on beyond the corners: near the end of a line
+  // its force points along it, to the end, and two lines ending at a corner
+  // would hold a robot there (decision 0009). Going to the ball or a place,
+  // the field's own lines: the ball draws the robot out of a corner.
   const double x = field_.length / 2, y = field_.width / 2, w = params_.border_weight;
-  const double e = params_.border_extension;
+  const double e = run_on ? params_.border_extension : 0.0;
   f->segments.push_back({{-x - e, -y}, {x + e, -y}, w});
   f->segments.push_back({{-x - e, y}, {x + e, y}, w});
   f->segments.push_back({{-x, -y - e}, {-x, y + e}, w});
@@ -99,7 +100,7 @@ void Behaviours::AddOwnArea(PotentialField* f) const {
 
 PotentialField Behaviours::ObjectiveField(const WorldModel& world, const Eigen::Vector2d& p_W_objective) const {
   PotentialField f;
-  AddBorders(&f);
+  AddBorders(&f, false);
   AddTeammates(world, &f);
   f.points.push_back({p_W_objective, params_.goal_weight});
   return f;
@@ -108,7 +109,7 @@ PotentialField Behaviours::ObjectiveField(const WorldModel& world, const Eigen::
 PotentialField Behaviours::GoalieField(const WorldModel&, const Eigen::Vector2d& p_W_objective) const {
   // §5.3.3 "Goalie Position": a strong attractive point and the field border.
   PotentialField f;
-  AddBorders(&f);
+  AddBorders(&f, false);
   f.points.push_back({p_W_objective, params_.goal_weight});
   return f;
 }
@@ -118,7 +119,7 @@ PotentialField Behaviours::PositioningField(const WorldModel& world, Role role,
   // §5.3.3 "Position in the Field" and Figure 14: away from the border, the
   // teammates and the own area; toward the ball and the role's positioning object.
   PotentialField f;
-  AddBorders(&f);
+  AddBorders(&f, true);
   AddTeammates(world, &f);
   AddOwnArea(&f);
   f.points.push_back({p_W_ball, params_.ball_weight});
@@ -162,7 +163,7 @@ PotentialField Behaviours::ApproachField(const WorldModel& world, const Eigen::V
   // robot on the target's side of the ball is drawn round it by one more
   // attractive point beside the ball, on the robot's side.
   PotentialField f;
-  AddBorders(&f);
+  AddBorders(&f, false);
   AddTeammates(world, &f);
   if (avoid_area) AddOwnArea(&f);
   const Eigen::Vector2d u = Unit(p_W_target - p_W_ball, {1, 0}), n(-u.y(), u.x());
@@ -373,9 +374,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
       if (distance < params_.near_distance && behind < params_.align_cone) enter(Stage::kLineUp);
       break;
   }
-  // Before the opponent goal a ball in front is walked in: no stop to kick in the crowd there.
-  const bool before_goal = at_goal && (p_W_kick_target - ball_W).norm() < params_.push_goal_distance;
-  if (before_goal && pushable && (stage_ == Stage::kApproach || stage_ == Stage::kLineUp)) enter(Stage::kPush);
+
 
   switch (stage_) {
     case Stage::kApproach: {
@@ -643,7 +642,6 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "blocked_distance", 0.0, 2.0, "m", &p->blocked_distance);
   ReadInRange(kick, "blocked_time", 0.0, 60.0, "s", &p->blocked_time);
   ReadInRange(kick, "side_kick_angle", 0.0, 3.2, "rad", &p->side_kick_angle);
-  ReadInRange(kick, "push_goal_distance", 0.0, 5.0, "m", &p->push_goal_distance);
   ReadInRange(kick, "far_distance", 0.0, 20.0, "m", &p->far_distance);
   ReadInRange(kick, "far_heading_tolerance", 0.001, 1.5, "rad", &p->far_heading_tolerance);
   ReadInRange(kick, "goal_margin", 0.0, 1.0, "m", &p->goal_margin);

@@ -66,7 +66,7 @@ class Behaviours {
 
     // Potential field weights (eq. 25; < 0 attracts). Lines per metre.
     double border_weight = 0.15;         ///< the four boundary lines, repulsive
-    double border_extension = 2.0;       ///< [m] each boundary line runs on this far beyond the corners
+    double border_extension = 2.0;       ///< [m] positioning: each boundary line runs on this far beyond the corners
     double teammate_weight = 0.25;       ///< each teammate, repulsive
     double area_weight = 0.5;            ///< the own penalty area (field players), per m^2
     double ball_weight = -0.3;           ///< the ball, for positioning
@@ -109,7 +109,6 @@ class Behaviours {
     double align_timeout = 5.0;     ///< [s] lining up longer than this: push the ball on instead
     double push_time = 4.0;         ///< [s] of pushing before lining up again
     double push_speed = 0.25;       ///< [m/s]
-    double push_goal_distance = 0.7;  ///< [m] a ball this near the opponent goal's mouth is pushed in when it can be
     double vision_ball_age = 0.4;   ///< [s] older own sightings are not lined up on (nor followed by the head)
     double tracking_head_speed = 0.9;  ///< Ball Tracking: the head at this fraction of its speed limits
     double ball_memory = 2.0;       ///< [s] an own sighting this recent, carried by odometry, beats the pose's
@@ -183,7 +182,7 @@ class Behaviours {
   const Eigen::Vector2d& kick_ball_R() const { return kick_ball_R_; }
 
  private:
-  void AddBorders(PotentialField* field) const;
+  void AddBorders(PotentialField* field, bool run_on) const;
   void AddTeammates(const WorldModel& world, PotentialField* field) const;
   void AddOwnArea(PotentialField* field) const;
   /// Walks that would leave the field, or take a field player into its own

@@ -41,6 +41,24 @@ double FieldPlayer::BallCost(const Eigen::Vector3d& x_W, const Eigen::Vector2d& 
   return distance + params_.angle_weight * std::abs(bearing);
 }
 
+int FieldPlayer::CloserTeammates(const WorldModel& world, const Eigen::Vector2d& p_W_ball, double own,
+                                 double margin) const {
+  int closer = 0;
+  for (const TeammateInfo& t : world.teammates) {
+    if (t.message_age > params_.teammate_timeout || t.role == Role::kGoalie) continue;
+    closer += BallCost(t.x_W, p_W_ball) + margin < own;
+  }
+  return closer;
+}
+
+bool FieldPlayer::Presses(const WorldModel& world, const BallKnowledge& ball, double own, double margin) const {
+  // Pressing: near the ball, one of the press_players closest goes as well;
+  // the defender keeps its line.
+  return params_.press_players > 1 && world.role != Role::kDefender &&
+         (ball.p_W_ball - world.x_W.head<2>()).norm() < params_.press_distance &&
+         CloserTeammates(world, ball.p_W_ball, own, margin) < params_.press_players;
+}
+
 bool FieldPlayer::KeepsGoingToBall(const WorldModel& world, const BallKnowledge& ball) const {
   // "Another player goes to ball": another player is closer and goes to play
   // it (or is clearly closer). A farther player going too does not stop this
@@ -51,7 +69,9 @@ bool FieldPlayer::KeepsGoingToBall(const WorldModel& world, const BallKnowledge&
   for (const TeammateInfo& t : world.teammates) {
     if (t.message_age > params_.teammate_timeout || t.role == Role::kGoalie) continue;
     const double cost = BallCost(t.x_W, ball.p_W_ball);
-    if (cost + params_.closer_margin <= own || (t.going_to_ball && cost + params_.going_margin < own)) return false;
+    if (cost + params_.closer_margin <= own || (t.going_to_ball && cost + params_.going_margin < own)) {
+      return Presses(world, ball, own, params_.going_margin);
+    }
   }
   return true;
 }
@@ -69,7 +89,8 @@ bool FieldPlayer::CanGoToBall(const WorldModel& world, const BallKnowledge& ball
     other_going = other_going || t.going_to_ball;
   }
   if (own + params_.closer_margin <= next) return true;  // clearly the closest
-  return own <= next && !other_going;                    // closest, slightly: nobody else goes
+  if (own <= next && !other_going) return true;          // closest, slightly: nobody else goes
+  return Presses(world, ball, own, 0.0);
 }
 
 void FieldPlayer::Update(const WorldModel& world, Output* out) {
@@ -160,6 +181,11 @@ void FieldPlayer::Update(const WorldModel& world, Output* out) {
 void ReadParams(ParamReader& reader, FieldPlayer::Params* params) {
   ReadInRange(reader, "closer_margin", 0.0, 3.0, "m", &params->closer_margin);
   ReadInRange(reader, "going_margin", 0.0, 3.0, "m", &params->going_margin);
+  reader.Read("press_players", &params->press_players);
+  if (params->press_players < 1 || params->press_players > 3) {
+    throw ConfigError(reader.Where("press_players") + ": expected 1 .. 3, got " + std::to_string(params->press_players));
+  }
+  ReadInRange(reader, "press_distance", 0.0, 10.0, "m", &params->press_distance);
   ReadInRange(reader, "angle_weight", 0.0, 5.0, "m/rad", &params->angle_weight);
   ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);
   ReadInRange(reader, "still_near_time", 0.0, 30.0, "s", &params->still_near_time);

@@ -51,6 +51,8 @@ class FieldPlayer {
         0.50;  ///< [m] this much closer than the next field player: go regardless
     double going_margin =
         0.20;  ///< [m] a teammate going too must be this much closer to stop this one (no dithering)
+    int press_players = 1;        ///< field players at the ball at once, the closest ones (1: the report's one at a time)
+    double press_distance = 1.0;  ///< [m] ... the others only this near it
     double angle_weight =
         0.20;  ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)
     double look_time = 2.0;  ///< [s] looking to objective before searching ("about two seconds")
@@ -75,10 +77,12 @@ class FieldPlayer {
   const std::vector<Transition>& trace() const { return trace_; }
   void ClearTrace() { trace_.clear(); }
 
-  /// The condition "can go to ball" of §5.5.2 (exposed for tests).
+  /// The condition "can go to ball" of §5.5.2 (exposed for tests); with
+  /// press_players > 1, also one of that many closest within press_distance.
   bool CanGoToBall(const WorldModel& world, const BallKnowledge& ball) const;
   /// While going to the ball: false ("another player goes to ball") when a
-  /// closer field player goes too, or one is clearly (closer_margin) closer.
+  /// closer field player goes too, or one is clearly (closer_margin) closer,
+  /// unless it presses (as above).
   bool KeepsGoingToBall(const WorldModel& world, const BallKnowledge& ball) const;
   /// The distance measure of §5.1.2 from pose x_W (x, y, theta) to the ball:
   /// |ball - p| + angle_weight |bearing of the ball from the heading|.
@@ -86,6 +90,9 @@ class FieldPlayer {
 
  private:
   void Enter(FieldPlayerState to, Condition condition, double time);
+  /// Field teammates whose cost to the ball is less than `own` by more than `margin`.
+  int CloserTeammates(const WorldModel& world, const Eigen::Vector2d& p_W_ball, double own, double margin) const;
+  bool Presses(const WorldModel& world, const BallKnowledge& ball, double own, double margin) const;
 
   Params params_;
   Eigen::Vector2d p_W_opponent_goal_;

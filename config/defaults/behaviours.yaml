@@ -21,7 +21,7 @@ walk:                       # "Go to an Objective"
 
 fields:                     # Figures 14 and 15
   border_weight: 0.15       # the four boundary lines
-  border_extension: 2.0     # m each line runs on beyond the corners (ending there, two lines would hold a robot in the corner)
+  border_extension: 2.0     # m positioning, each line runs on beyond the corners (ending there, two lines would hold a robot in the corner)
   teammate_weight: 0.25     # each teammate
   area_weight: 0.5          # the own penalty area (field players)
   ball_weight: -0.3         # positioning: the ball
@@ -45,7 +45,7 @@ fields:                     # Figures 14 and 15
 kick:                       # "Go to the Ball and Kick it to an Objective"
   near_distance: 0.35       # m: nearer, the kick is lined up on the ball as vision sees it
   align_cone: 0.45          # rad: behind the ball (robot-ball against ball-target)
-  line_up_tolerance: 0.015  # m: walking, the ball this near the kick's point and ...
+  line_up_tolerance: 0.008  # m: walking, the ball this near the kick's point and ...
   heading_tolerance: 0.12   # rad: ... the kick this near the target's direction (wider at a near goal): stop and check
   settle_time: 0.3          # s standing still (stopping moves the robot), then ...
   position_tolerance: 0.030 # m: ... go on if the ball is still this near the kick's point:
@@ -64,7 +64,6 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   align_timeout: 5.0        # s lining up without kicking: push the ball on instead
   push_time: 4.0            # s of pushing at most, then line up again
   push_speed: 0.25          # m/s
-  push_goal_distance: 0.7   # m: a ball this near the opponent goal's mouth is walked in when the robot is behind it
   vision_ball_age: 0.4      # s: an own sighting older than this is not lined up on (nor followed by the head)
   tracking_head_speed: 0.9  # Ball Tracking moves the head at this fraction of its joints' speed limits
   ball_memory: 2.0          # s: an own sighting this recent (carried by odometry) beats the pose's ball

@@ -136,29 +136,6 @@ TEST(BehavioursTest, OnlyKicksNearTheTargetAreAimed) {
   }
 }
 
-// Right before the opponent goal, a robot behind the ball walks it in.
-TEST(BehavioursTest, ABallRightBeforeTheGoalIsPushedIn) {
-  const FieldSpec field = Field();
-  const Behaviours::Params params = ShippedParams();
-  Behaviours behaviours(params, field, Kicks());
-  KinematicRobot robot;
-  robot.ball = {field.length / 2 - 0.4, 0.05};
-  robot.world.x_W = {robot.ball.x() - 0.25, 0.05, 0};
-  MotionRequest r;
-  robot.See();
-  behaviours.GoToBallAndKick(robot.world, {field.length / 2, 0}, true, &r);
-  EXPECT_EQ(behaviours.activity(), Behaviours::Activity::kPushing);
-  EXPECT_EQ(r.body, MotionRequest::Body::kWalk);
-  EXPECT_GT(r.walk.forward, 0.1);
-  // Farther out the kick is lined up as before.
-  Behaviours midfield(params, field, Kicks());
-  robot.ball = {0.5, 0.05};
-  robot.world.x_W = {0.25, 0.05, 0};
-  robot.See();
-  midfield.GoToBallAndKick(robot.world, {field.length / 2, 0}, true, &r);
-  EXPECT_NE(midfield.activity(), Behaviours::Activity::kPushing);
-}
-
 // However it is led, a field player walks no deeper than area_keep_out into
 // its own penalty area's surroundings; the goalie may go in.
 TEST(BehavioursTest, WalksKeepFieldPlayersOutOfTheirOwnArea) {

@@ -153,6 +153,34 @@ TEST_F(FieldPlayerTest, TheGoalieNearerTheBallDoesNotStopAFieldPlayer) {
   EXPECT_EQ(Step(w), S::kGoingToBall);
 }
 
+// press_players 2: the second closest near the ball goes too, the third not;
+// farther than press_distance nobody joins (press_players 1 is the report's rule, above).
+TEST_F(FieldPlayerTest, PressingTheTwoClosestNearTheBallGo) {
+  FieldPlayer::Params params;
+  params.press_players = 2;
+  params.press_distance = 1.0;
+  FieldPlayer p(params, TestField());
+  WorldModel w = Sees();  // the robot 1 m from the ball at (1, 0)
+  w.x_W = {0.3, 0, 0};    // 0.7 m
+  w.teammates[1].x_W = {0.8, 0, 0};  // 0.2 m, going
+  w.teammates[1].going_to_ball = true;
+  const BallKnowledge ball = AssessBall(w, params.ball_known_age, params.teammate_timeout);
+  EXPECT_TRUE(p.CanGoToBall(w, ball));
+  EXPECT_TRUE(p.KeepsGoingToBall(w, ball));
+  w.role = Role::kDefender;  // the defender does not press
+  EXPECT_FALSE(p.CanGoToBall(w, ball));
+  w.role = Role::kAttacker;
+  w.teammates[2].x_W = {0.7, 0.1, 0};  // a second one closer than the robot: it is third
+  EXPECT_FALSE(p.CanGoToBall(w, ball));
+  EXPECT_FALSE(p.KeepsGoingToBall(w, ball));
+  w.teammates[2].x_W = {-1.5, -0.5, 0};
+  w.x_W = {-0.2, 0, 0};  // 1.2 m: beyond press_distance
+  EXPECT_FALSE(p.CanGoToBall(w, ball));
+  FieldPlayer one_at_a_time(FieldPlayer::Params{}, TestField());
+  w.x_W = {0.3, 0, 0};
+  EXPECT_FALSE(one_at_a_time.CanGoToBall(w, ball));
+}
+
 TEST_F(FieldPlayerTest, TheDistanceMeasureFavoursAPlayerFacingTheBall) {
   FieldPlayer p(FieldPlayer::Params{}, TestField());
   const Eigen::Vector2d ball(1, 0);

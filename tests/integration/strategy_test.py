@@ -40,7 +40,7 @@ GOAL_X = 2.7  # [m] |x| of the goal lines (models/field/field_2005.yaml)
 
 # strategy/goalie.h, field_player.h, world_model.h, behaviours.h values
 GOALIE_DEFENDING = (1, 2)
-FIELD_POSITIONING, FIELD_GOING_TO_BALL = 1, 2
+FIELD_POSITIONING, FIELD_GOING_TO_BALL, FIELD_LOOKING_TO_OBJECTIVE = 1, 2, 3
 ROLE_GOALIE, ROLE_DEFENDER = 1, 2
 ACTIVITY_ARRIVED = 2
 
@@ -174,16 +174,20 @@ def _longest_shared_role(status, field_players, since):
 
 
 def _going_to_ball_shares(status, field_players, since):
-    """Shares of 0.2 s samples with nobody, one, and more than one field player going to the ball."""
+    """Shares of 0.2 s samples with none, one, two and all three field players going to the ball, and
+    of those with none going while one looks where a kick went (§5.5.2: everyone looks after a kick)."""
     end = min(s[-1]["t"] for s in status.values())
-    counts = [0, 0, 0]
+    counts = [0, 0, 0, 0]
+    looking = 0
     t = since
     while t <= end:
-        going = sum((_latest(status[r], t) or {}).get("state") == FIELD_GOING_TO_BALL for r in field_players)
-        counts[min(going, 2)] += 1
+        states = [(_latest(status[r], t) or {}).get("state") for r in field_players]
+        going = states.count(FIELD_GOING_TO_BALL)
+        counts[min(going, 3)] += 1
+        looking += going == 0 and FIELD_LOOKING_TO_OBJECTIVE in states
         t += 0.2
     total = sum(counts)
-    return [c / total for c in counts]
+    return [c / total for c in counts] + [looking / total]
 
 
 def _positions(truth, status, field_players, kickoff):
@@ -237,18 +241,20 @@ def the_team_keeps_playing_with_30_percent_loss():
         result, truth, status = _team(scenario)
         kickoff = _event_time(result, "phase playing")
         field_players = ["blue2", "blue3", "blue4"]
-        nobody, one, several = _going_to_ball_shares(status, field_players, kickoff + 1.0)
+        nobody, one, two, three, looking = _going_to_ball_shares(status, field_players, kickoff + 1.0)
         longest = _longest_shared_role(status, field_players, kickoff + 1.0)
         goalie = [s for s in status["blue1"] if s["t"] > kickoff + 5.0]
         defends = sum(s["state"] in GOALIE_DEFENDING or s["state"] == 3 for s in goalie) / len(goalie)
         kicks = sum(status[r][-1]["kicks"] for r in field_players)
-        print(f"    {scenario}: one field player going to the ball {one * 100:.0f} % of the time, several "
-              f"{several * 100:.0f} %, nobody {nobody * 100:.0f} %; longest shared role {longest:.1f} s; "
+        print(f"    {scenario}: field players going to the ball: one {one * 100:.0f} % of the time, two "
+              f"{two * 100:.0f} %, all three {three * 100:.0f} %, nobody {nobody * 100:.0f} % (looking after a kick "
+              f"{looking * 100:.0f} %); longest shared role {longest:.1f} s; "
               f"goalie defending or going to the ball {defends * 100:.0f} %; {kicks} kicks", flush=True)
-        # Someone plays the ball nearly all the time; two at once is the price of late messages.
-        check(nobody <= 0.15, f"{scenario}: nobody went to the ball {nobody * 100:.0f} % of the time")
-        check(one >= 0.6, f"{scenario}: one player went to the ball only {one * 100:.0f} % of the time")
-        check(several <= 0.35, f"{scenario}: several went to the ball {several * 100:.0f} % of the time")
+        # Someone plays the ball nearly all the time; two at once when the second is near the ball
+        # (press_players: 2, field_player.yaml) or learns late that the other goes; the third stays back.
+        check(nobody - looking <= 0.15,
+              f"{scenario}: nobody went to the ball nor looked after a kick {(nobody - looking) * 100:.0f} % of the time")
+        check(three <= 0.10, f"{scenario}: all three went to the ball {three * 100:.0f} % of the time")
         check(longest <= 2.0, f"{scenario}: two field players shared a role for {longest:.1f} s")
         check(defends >= 0.8, f"{scenario}: the goalie defended only {defends * 100:.0f} % of the time")
 
