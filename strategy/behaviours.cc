@@ -340,10 +340,17 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
     stage_since_ = now;
     saw_kicking_ = false;
   };
+  auto kick = [&] {
+    enter(Stage::kKick);
+    kick_ball_W_ = ball_W;
+    low_level::Kick(kick_->direction, out);
+    activity_ = Activity::kKicking;
+  };
 
   // A kick that left the ball where it was hit a robot on the far side: the
   // next kicks go sideways, out of the press (vision does not see robots).
-  if (checking_kick_ && fresh && now - kick_end_time_ > params_.blocked_check_time) {
+  // Judged blocked_check_time after the kick, or before it is lined up again.
+  if (checking_kick_ && fresh && (now - kick_end_time_ > params_.blocked_check_time || stage_ != Stage::kApproach)) {
     checking_kick_ = false;
     if ((ball_W - kick_ball_W_).norm() < params_.blocked_distance) blocked_until_ = now + params_.blocked_time;
   }
@@ -374,7 +381,6 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
       if (distance < params_.near_distance && behind < params_.align_cone) enter(Stage::kLineUp);
       break;
   }
-
 
   switch (stage_) {
     case Stage::kApproach: {
@@ -434,8 +440,8 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   }
   const double heading_error = Wrap(wanted - kick_->direction);
   const Eigen::Vector2d offset = ball_R - kick_->ball_R;
-  // A kick at the goal may go anywhere into its mouth (less a margin).
-  // Far from the target only forward counts, and a crowd seldom waits for an aim.
+  // A kick at the goal may go anywhere into its mouth (less a margin); far
+  // from the target only forward counts, and a crowd seldom waits for an aim.
   const double to_target = (target_R - ball_R).norm();
   const bool far = to_target > params_.far_distance;
   const bool escaping = blocked && std::abs(kick_->direction) >= params_.side_kick_angle;
@@ -456,10 +462,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
       return;
     }
     if (std::abs(Wrap(Heading(target_R - kick_ball_R_) - kick_->direction)) < tolerance) {
-      enter(Stage::kKick);
-      kick_ball_W_ = ball_W;
-      low_level::Kick(kick_->direction, out);
-      activity_ = Activity::kKicking;
+      kick();
       return;
     }
     enter(Stage::kLineUp);
@@ -473,10 +476,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
     if (checked && offset.norm() < params_.kick_position_tolerance) {
       kick_ball_R_ = ball_R;
       if ((far || escaping) && aimed) {
-        enter(Stage::kKick);
-        kick_ball_W_ = ball_W;
-        low_level::Kick(kick_->direction, out);
-        activity_ = Activity::kKicking;
+        kick();
         return;
       }
       enter(Stage::kAim);

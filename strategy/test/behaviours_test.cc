@@ -136,6 +136,36 @@ TEST(BehavioursTest, OnlyKicksNearTheTargetAreAimed) {
   }
 }
 
+// A kick that leaves the ball where it was (here the ball never moves: a
+// robot beyond it) is followed by side kicks only, for blocked_time.
+TEST(BehavioursTest, AfterABlockedKickOnlySideKicksAreLinedUp) {
+  const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
+  Behaviours behaviours(params, field, Kicks());
+  KinematicRobot robot;
+  robot.ball = {0.5, 0.0};
+  robot.world.x_W = {0.0, 0.0, 0.0};
+  const Eigen::Vector2d target(field.length / 2, 0);
+  std::vector<double> kicks;  // directions of the kicks asked for
+  MotionRequest r;
+  int kicking_frames = 0;  // a kick plays 0.8 s, then the robot stands again
+  for (int i = 0; i < 40 * 125 && kicks.size() < 2; ++i) {
+    robot.See();
+    robot.world.kicking = kicking_frames > 0;
+    const bool was_kick = r.body == MotionRequest::Body::kKick;
+    behaviours.GoToBallAndKick(robot.world, target, true, &r);
+    if (r.body == MotionRequest::Body::kKick && !was_kick) {
+      kicks.push_back(behaviours.kick()->direction);
+      kicking_frames = 100;
+    }
+    if (kicking_frames > 0) --kicking_frames;
+    robot.Move(r, 0.008);
+  }
+  ASSERT_EQ(kicks.size(), 2u);
+  EXPECT_LT(std::abs(kicks[0]), params.side_kick_angle) << "the first kick goes at the goal";
+  EXPECT_GE(std::abs(kicks[1]), params.side_kick_angle) << "after it was blocked, a side kick";
+}
+
 // However it is led, a field player walks no deeper than area_keep_out into
 // its own penalty area's surroundings; the goalie may go in.
 TEST(BehavioursTest, WalksKeepFieldPlayersOutOfTheirOwnArea) {
