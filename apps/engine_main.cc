@@ -60,9 +60,20 @@ struct Knowledge {
   Eigen::Vector2d p_R_goal = Eigen::Vector2d::Zero();  // the opponent goal, when last seen
   Pose2 odometry_at_goal;
   double goal_time = -1e9;  // [s]
+  // Robots vision saw (either jacket), newest first; at most kRobotSightings.
+  struct RobotSighting {
+    Eigen::Vector2d p_R;
+    Pose2 odometry;
+    double time;  // [s]
+  };
+  std::vector<RobotSighting> robots;
   strategy::GameInfo game;
   TeamFrame frame;
 };
+
+// Robot sightings kept: about half a second of frames of a crowd.
+constexpr std::size_t kRobotSightings = 32;
+constexpr std::size_t kMaxRobotPercepts = 8;  // the detector's max_per_colour limit, both colours
 
 void FillWorld(const Knowledge& k, const Pose2& odometry, double time, strategy::WorldModel* w) {
   w->time = time;
@@ -91,6 +102,8 @@ void FillWorld(const Knowledge& k, const Pose2& odometry, double time, strategy:
   w->p_R_opponent_goal = CarryR(k.p_R_goal, k.odometry_at_goal, odometry);
   w->opponent_goal_age = time - k.goal_time;
   w->ball_seen = w->ball_R_age < 0.2;
+  w->robots.clear();
+  for (const auto& r : k.robots) w->robots.push_back({CarryR(r.p_R, r.odometry, odometry), time - r.time});
 }
 
 int EngineMain(int argc, char** argv) {
@@ -148,9 +161,11 @@ int EngineMain(int argc, char** argv) {
   Knowledge known;
   known.belief.ball_covariance[0][0] = known.belief.ball_covariance[1][1] = 1e6;  // nothing known yet
   known.frame.turned = team == uchile_msgs::team_message_t::TEAM_BLUE;  // the game controller's default
+  known.robots.reserve(kRobotSightings + kMaxRobotPercepts);
   strategy::WorldModel world;
   world.player = player_number;
   world.teammates.reserve(3);
+  world.robots.reserve(kRobotSightings + kMaxRobotPercepts);
   strategy::Player::Output decided;
   bool was_kicking = false;
   uchile_msgs::team_message_t team_message{};
@@ -179,13 +194,22 @@ int EngineMain(int argc, char** argv) {
       // The goal the team attacks: the yellow one when it defends the sky-blue one.
       const int8_t opponent_goal = known.frame.turned ? uchile_msgs::object_percept_t::KIND_GOAL_YELLOW
                                                       : uchile_msgs::object_percept_t::KIND_GOAL_SKYBLUE;
+      std::size_t seen_robots = 0;
       for (const auto& o : p->objects) {
+        const bool jacket = o.kind == uchile_msgs::object_percept_t::KIND_ROBOT_RED ||
+                           o.kind == uchile_msgs::object_percept_t::KIND_ROBOT_BLUE;
+        if (jacket && o.distance > 0 && seen_robots < kMaxRobotPercepts) {  // 0: above the horizon, no place
+          const Eigen::Vector2d p_R = o.distance * Eigen::Vector2d(std::cos(o.azimuth), std::sin(o.azimuth));
+          known.robots.insert(known.robots.begin() + static_cast<std::ptrdiff_t>(seen_robots++),
+                              {p_R, odometry_now, seen_at});
+        }
         if (o.kind != opponent_goal) continue;
         const double d = std::max(0.4, static_cast<double>(o.distance));  // a goal cut by the image looks nearer
         known.p_R_goal = d * Eigen::Vector2d(std::cos(o.azimuth), std::sin(o.azimuth));
         known.odometry_at_goal = odometry_now;
         known.goal_time = seen_at;
       }
+      if (known.robots.size() > kRobotSightings) known.robots.resize(kRobotSightings);
     }
     if (const auto* estimate = runtime.Input(localization)) {
       known.belief = *estimate;

@@ -89,7 +89,7 @@ void Behaviours::AddBorders(PotentialField* f, bool run_on) const {
 
 void Behaviours::AddTeammates(const WorldModel& world, PotentialField* f) const {
   for (const TeammateInfo& t : world.teammates) {
-    if (t.message_age < 1.0) f->points.push_back({t.x_W.head<2>(), params_.teammate_weight});
+    if (t.message_age < 1.0) f->points.push_back({t.x_W.head<2>(), params_.teammate_weight, params_.teammate_reach});
   }
 }
 
@@ -137,7 +137,8 @@ PotentialField Behaviours::PositioningField(const WorldModel& world, Role role,
     }
     case Role::kSupportingAttacker: {  // the player balancer: behind the ball, on the other wing
       const double side = p_W_ball.y() >= 0 ? -1.0 : 1.0;
-      const Eigen::Vector2d p(std::max(p_W_ball.x() - params_.support_behind, -field_.length / 2 + 1.0),
+      const Eigen::Vector2d p(std::clamp(p_W_ball.x() - params_.support_behind, -field_.length / 2 + 1.0,
+                                         field_.length / 2 - 0.5),
                               side * params_.support_side);
       f.points.push_back({p, params_.position_object_weight});
       break;
@@ -312,6 +313,17 @@ void Behaviours::LocalizationHelp(const WorldModel& world, const TeamFrame& fram
   }
 }
 
+bool Behaviours::RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction) const {
+  const Eigen::Vector2d way(std::cos(direction), std::sin(direction));
+  for (const RobotSighting& r : world.robots) {
+    if (r.age > params_.robot_sight_age) break;  // newest first
+    const Eigen::Vector2d d = r.p_R - ball_R;
+    const double along = d.dot(way), across = std::abs(way.x() * d.y() - way.y() * d.x());
+    if (along > 0 && along < params_.robot_path_length && across < params_.robot_path_width) return true;
+  }
+  return false;
+}
+
 void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_kick_target, bool avoid_area,
                                  MotionRequest* out) {
   const double now = world.time;
@@ -348,7 +360,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   };
 
   // A kick that left the ball where it was hit a robot on the far side: the
-  // next kicks go sideways, out of the press (vision does not see robots).
+  // next kicks go sideways, out of the press (vision does not see every robot).
   // Judged blocked_check_time after the kick, or before it is lined up again.
   if (checking_kick_ && fresh && (now - kick_end_time_ > params_.blocked_check_time || stage_ != Stage::kApproach)) {
     checking_kick_ = false;
@@ -419,11 +431,22 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
                                        ? world.p_R_opponent_goal
                                        : ToR(world.x_W, p_W_target);
   const double wanted = Heading(target_R - ball_R);  // the way the ball must go, in R
+  // Closed: after a blocked kick every kick but the side kicks (not into the
+  // press again), and any kick a robot vision sees stands in the way of;
+  // when robots stand in the way of every kick, that does not close any.
+  const auto robot_in_path = [&](const KickOption& k) { return RobotInKickPath(world, ball_R, k.direction); };
+  const bool robots_everywhere = std::all_of(kicks_.begin(), kicks_.end(), robot_in_path);
+  const auto closed = [&](const KickOption& k) {
+    return (blocked && std::abs(k.direction) < params_.side_kick_angle) || (!robots_everywhere && robot_in_path(k));
+  };
+  const bool forward_closed = std::any_of(kicks_.begin(), kicks_.end(), [&](const KickOption& k) {
+    return std::abs(k.direction) < params_.side_kick_angle && closed(k);
+  });
   const KickOption* best = kick_;
   double best_error = best ? std::abs(Wrap(wanted - best->direction)) - 0.4 : 1e9;  // hysteresis
-  if (blocked && best && std::abs(best->direction) < params_.side_kick_angle) best_error = 1e9;
+  if (best && closed(*best)) best_error = 1e9;
   for (const KickOption& k : kicks_) {
-    if (blocked && std::abs(k.direction) < params_.side_kick_angle) continue;  // not into the press again
+    if (closed(k)) continue;
     const double e = std::abs(Wrap(wanted - k.direction));
     if (e < best_error) {
       best = &k;
@@ -444,7 +467,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   // from the target only forward counts, and a crowd seldom waits for an aim.
   const double to_target = (target_R - ball_R).norm();
   const bool far = to_target > params_.far_distance;
-  const bool escaping = blocked && std::abs(kick_->direction) >= params_.side_kick_angle;
+  const bool escaping = forward_closed && std::abs(kick_->direction) >= params_.side_kick_angle;
   const double tolerance =
       escaping  ? std::numbers::pi / 2
       : far     ? params_.far_heading_tolerance
@@ -611,6 +634,7 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(fields, "border_weight", 0.0, 10.0, "", &p->border_weight);
   ReadInRange(fields, "border_extension", 0.0, 50.0, "m", &p->border_extension);
   ReadInRange(fields, "teammate_weight", 0.0, 10.0, "", &p->teammate_weight);
+  ReadInRange(fields, "teammate_reach", 0.0, 20.0, "m", &p->teammate_reach);
   ReadInRange(fields, "area_weight", 0.0, 10.0, "", &p->area_weight);
   ReadInRange(fields, "ball_weight", -10.0, 0.0, "", &p->ball_weight);
   ReadInRange(fields, "goal_weight", -100.0, 0.0, "", &p->goal_weight);
@@ -626,7 +650,7 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(fields, "defender_line_fraction", 0.0, 1.0, "", &p->defender_line_fraction);
   ReadInRange(fields, "area_clearance", 0.0, 2.0, "m", &p->area_clearance);
   ReadInRange(fields, "line_clearance", 0.0, 1.0, "m", &p->line_clearance);
-  ReadInRange(fields, "support_behind", 0.0, 5.0, "m", &p->support_behind);
+  ReadInRange(fields, "support_behind", -3.0, 5.0, "m", &p->support_behind);
   ReadInRange(fields, "support_side", 0.0, 2.0, "m", &p->support_side);
   ReadInRange(fields, "attacker_line_length", 0.2, 3.0, "m", &p->attacker_line_length);
 
@@ -642,6 +666,9 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "blocked_distance", 0.0, 2.0, "m", &p->blocked_distance);
   ReadInRange(kick, "blocked_time", 0.0, 60.0, "s", &p->blocked_time);
   ReadInRange(kick, "side_kick_angle", 0.0, 3.2, "rad", &p->side_kick_angle);
+  ReadInRange(kick, "robot_sight_age", 0.0, 5.0, "s", &p->robot_sight_age);
+  ReadInRange(kick, "robot_path_length", 0.0, 3.0, "m", &p->robot_path_length);
+  ReadInRange(kick, "robot_path_width", 0.0, 1.0, "m", &p->robot_path_width);
   ReadInRange(kick, "far_distance", 0.0, 20.0, "m", &p->far_distance);
   ReadInRange(kick, "far_heading_tolerance", 0.001, 1.5, "rad", &p->far_heading_tolerance);
   ReadInRange(kick, "goal_margin", 0.0, 1.0, "m", &p->goal_margin);

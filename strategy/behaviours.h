@@ -68,6 +68,7 @@ class Behaviours {
     double border_weight = 0.15;         ///< the four boundary lines, repulsive
     double border_extension = 2.0;       ///< [m] positioning: each boundary line runs on this far beyond the corners
     double teammate_weight = 0.25;       ///< each teammate, repulsive
+    double teammate_reach = 1.0;         ///< [m] ... fading to nothing this far from it (0: everywhere)
     double area_weight = 0.5;            ///< the own penalty area (field players), per m^2
     double ball_weight = -0.3;           ///< the ball, for positioning
     double goal_weight = -3.0;           ///< the goalie's objective
@@ -101,6 +102,9 @@ class Behaviours {
     double blocked_distance = 0.3;    ///< [m] ... a kick that moved it less than this was blocked: ...
     double blocked_time = 4.0;        ///< [s] ... for this long only kicks this far off the robot's
     double side_kick_angle = 1.0;     ///< [rad] ... heading (side kicks) are lined up, at any forward way
+    double robot_sight_age = 0.5;     ///< [s] a robot vision saw this recently ...
+    double robot_path_length = 0.45;  ///< [m] ... this far beyond the ball along a kick's way ...
+    double robot_path_width = 0.18;   ///< [m] ... and this near that way closes the kick (another is lined up)
     double goal_margin = 0.15;      ///< [m] a kick at the goal may aim anywhere in its mouth but this near a post
     double align_gain = 2.5;        ///< [1/s] speed per metre of ball offset
     double align_max_speed = 0.12;  ///< [m/s]
@@ -188,6 +192,8 @@ class Behaviours {
   /// Walks that would leave the field, or take a field player into its own
   /// penalty area, lose that part (penalties cost 30 s: report §5, rules).
   void KeepIn(const WorldModel& world, bool field_player, motion::MotionRequest* out) const;
+  /// Whether a robot vision sees stands in the way of a kick from ball_R in `direction` (R).
+  bool RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction) const;
   void FieldSearchBall(const WorldModel& world, motion::MotionRequest* out);
   void RunBehaviour(const BehaviourCommand& command, const WorldModel& world, Role role, const TeamFrame& frame,
                     motion::MotionRequest* out);

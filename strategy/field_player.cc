@@ -53,8 +53,8 @@ int FieldPlayer::CloserTeammates(const WorldModel& world, const Eigen::Vector2d&
 
 bool FieldPlayer::Presses(const WorldModel& world, const BallKnowledge& ball, double own, double margin) const {
   // Pressing: near the ball, one of the press_players closest goes as well;
-  // the defender keeps its line.
-  return params_.press_players > 1 && world.role != Role::kDefender &&
+  // the defender keeps its line unless press_defender.
+  return params_.press_players > 1 && (params_.press_defender || world.role != Role::kDefender) &&
          (ball.p_W_ball - world.x_W.head<2>()).norm() < params_.press_distance &&
          CloserTeammates(world, ball.p_W_ball, own, margin) < params_.press_players;
 }
@@ -186,6 +186,7 @@ void ReadParams(ParamReader& reader, FieldPlayer::Params* params) {
     throw ConfigError(reader.Where("press_players") + ": expected 1 .. 3, got " + std::to_string(params->press_players));
   }
   ReadInRange(reader, "press_distance", 0.0, 10.0, "m", &params->press_distance);
+  reader.Read("press_defender", &params->press_defender);
   ReadInRange(reader, "angle_weight", 0.0, 5.0, "m/rad", &params->angle_weight);
   ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);
   ReadInRange(reader, "still_near_time", 0.0, 30.0, "s", &params->still_near_time);

@@ -22,7 +22,9 @@ Eigen::Vector2d PointForce(const PointSource& source, const Eigen::Vector2d& x) 
   const Eigen::Vector2d d = x - source.p;
   const double r2 = d.squaredNorm();
   if (r2 < 1e-12) return Eigen::Vector2d::Zero();
-  return source.weight * d / r2;  // eq. (25)
+  if (source.reach <= 0) return source.weight * d / r2;  // eq. (25)
+  const double fade = 1.0 - std::sqrt(r2) / source.reach;
+  return fade > 0 ? Eigen::Vector2d(fade * source.weight * d / r2) : Eigen::Vector2d::Zero();
 }
 
 // Along the segment (u, from a to b, length L) and across it (n), with x at

@@ -21,6 +21,10 @@ namespace uchile::strategy {
 struct PointSource {
   Eigen::Vector2d p = Eigen::Vector2d::Zero();  ///< [m]
   double weight = 0;                            ///< w of eq. (25): > 0 repels, < 0 attracts
+  /// [m] 0: eq. (25) everywhere. Else the force fades linearly to nothing at
+  /// this distance: an obstacle (a teammate) that only matters near it. Far
+  /// away, a few of them near the ball would outweigh the ball (decision 0009).
+  double reach = 0;
 };
 
 struct SegmentSource {

@@ -40,6 +40,12 @@ struct TeammateInfo {
   double message_age = 1e9;  ///< [s] since its message was sent
 };
 
+/// A robot vision saw (report §2.5.1: a jacket region).
+struct RobotSighting {
+  Eigen::Vector2d p_R = Eigen::Vector2d::Zero();  ///< [m] its nearest jacket point in R, carried by odometry
+  double age = 1e9;                                ///< [s] since the frame
+};
+
 struct WorldModel {
   double time = 0;                                       ///< [s] of this tick
   int player = 0;                                        ///< own number, 1..4
@@ -58,6 +64,8 @@ struct WorldModel {
   /// to this tick by odometry: near the goal it is a better aim than the pose.
   Eigen::Vector2d p_R_opponent_goal = Eigen::Vector2d::Zero();
   double opponent_goal_age = 1e9;  ///< [s] since vision saw the opponent goal
+  /// The robots (either jacket) vision found in its recent frames, newest first.
+  std::vector<RobotSighting> robots;
   bool standing = false;   ///< the body is still: the walk stands, no stride or itinerary under way
   bool kicking = false;    ///< a kick of its own is under way (motion reports it)
   bool kicked = false;     ///< a kick of its own finished in this tick

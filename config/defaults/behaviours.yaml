@@ -22,7 +22,8 @@ walk:                       # "Go to an Objective"
 fields:                     # Figures 14 and 15
   border_weight: 0.15       # the four boundary lines
   border_extension: 2.0     # m positioning, each line runs on beyond the corners (ending there, two lines would hold a robot in the corner)
-  teammate_weight: 0.25     # each teammate
+  teammate_weight: 0.25     # each teammate, ...
+  teammate_reach: 1.0       # m: ... fading to nothing this far from it (far away, three near the ball outweighed the ball)
   area_weight: 0.5          # the own penalty area (field players)
   ball_weight: -0.3         # positioning: the ball
   goal_weight: -3.0         # the goalie's objective, and any single objective
@@ -57,6 +58,9 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   blocked_distance: 0.3     # m: ... moved less than this, the kick hit a robot beyond it: ...
   blocked_time: 4.0         # s: ... for this long only side kicks (this far off the heading) are lined up,
   side_kick_angle: 1.0      # rad: ... any of them that does not play the ball back
+  robot_sight_age: 0.5      # s: a robot vision saw this recently ...
+  robot_path_length: 0.45   # m: ... this far beyond the ball along a kick's way ...
+  robot_path_width: 0.18    # m: ... and this near it closes that kick: another one is lined up
   align_gain: 2.5           # 1/s
   align_max_speed: 0.12     # m/s
   push_cone: 0.35           # rad: pushing goes on while the robot faces the ball's way to the target this well ...

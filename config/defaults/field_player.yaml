@@ -5,6 +5,7 @@ closer_margin: 0.50    # §5.5.2 "can go to ball": "at least 50cm closer to the 
 going_margin: 0.20    # "another player goes to ball": going too, and this much closer; nearer than that both go on (decision 0009)
 press_players: 2      # field players at the ball at once, the closest (1: the report's "one player at a time", §5.1.2) ...
 press_distance: 1.0   # m: ... the others when this near it (decision 0009)
+press_defender: false # the defender presses too (false: it keeps its line between the ball and the own goal)
 angle_weight: 0.20     # §5.1.2 the distance to the ball "takes into account ... the angle" [m/rad] (decision 0009)
 look_time: 2.0         # §5.5.2 "looking to objective": "after a short time (about two seconds)"
 still_near_time: 0.5   # s: looking this long, a fresh sighting (0.2 s) of the ball ...

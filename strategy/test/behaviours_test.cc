@@ -166,6 +166,60 @@ TEST(BehavioursTest, AfterABlockedKickOnlySideKicksAreLinedUp) {
   EXPECT_GE(std::abs(kicks[1]), params.side_kick_angle) << "after it was blocked, a side kick";
 }
 
+// A robot vision sees just beyond the ball closes the kick that would hit
+// it: the first kick goes sideways, past it; with nobody there it goes ahead.
+TEST(BehavioursTest, ARobotSeenBeyondTheBallClosesTheKickIntoIt) {
+  const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
+  const Eigen::Vector2d target(field.length / 2, 0);
+  for (const bool robot_there : {false, true}) {
+    Behaviours behaviours(params, field, Kicks());
+    KinematicRobot robot;
+    robot.ball = {0.5, 0.0};
+    robot.world.x_W = {0.0, 0.05, 0.0};
+    const Eigen::Vector2d p_W_other(0.8, 0.0);  // its nearest jacket point, 0.3 m beyond the ball
+    MotionRequest r;
+    for (int i = 0; i < 30 * 125 && r.body != MotionRequest::Body::kKick; ++i) {
+      robot.See();
+      robot.world.robots.clear();
+      if (robot_there) robot.world.robots.push_back({ToR(robot.world.x_W, p_W_other), 0.05});
+      behaviours.GoToBallAndKick(robot.world, target, true, &r);
+      robot.Move(r, 0.008);
+    }
+    ASSERT_EQ(r.body, MotionRequest::Body::kKick) << (robot_there ? "robot there" : "nobody there");
+    ASSERT_NE(behaviours.kick(), nullptr);
+    if (robot_there) {
+      EXPECT_GE(std::abs(behaviours.kick()->direction), params.side_kick_angle) << "past the robot";
+    } else {
+      EXPECT_LT(std::abs(behaviours.kick()->direction), params.side_kick_angle) << "at the goal";
+    }
+  }
+}
+
+// A player far from the ball, its teammates round the ball: their repulsion
+// fades within teammate_reach, so it walks toward the ball, not away from it
+// into the far corner (three teammates' eq. (25) outweighed the ball there).
+TEST(BehavioursTest, TeammatesAtTheBallDoNotPushAFarPlayerAway) {
+  const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
+  ASSERT_GT(params.teammate_reach, 0.0);
+  Behaviours behaviours(params, field, Kicks());
+  WorldModel world;
+  world.x_W = {2.44, -1.54, 3.05};
+  const Eigen::Vector2d p_W_ball(-1.87, -0.30);
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(-2.12, -0.37), Eigen::Vector2d(-1.07, 0.59), Eigen::Vector2d(-1.19, -1.08)}) {
+    TeammateInfo t;
+    t.x_W = {p.x(), p.y(), 0};
+    t.message_age = 0.1;
+    world.teammates.push_back(t);
+  }
+  for (const Role role : {Role::kAttacker, Role::kSupportingAttacker, Role::kDefender}) {
+    const PotentialField f = behaviours.PositioningField(world, role, p_W_ball);
+    EXPECT_LT(f.Force(world.x_W.head<2>()).x(), 0.0) << RoleName(role);
+    EXPECT_LT(behaviours.Destination(f, world.x_W.head<2>()).x(), world.x_W.x() - 1.0) << RoleName(role);
+  }
+}
+
 // However it is led, a field player walks no deeper than area_keep_out into
 // its own penalty area's surroundings; the goalie may go in.
 TEST(BehavioursTest, WalksKeepFieldPlayersOutOfTheirOwnArea) {

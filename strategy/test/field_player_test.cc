@@ -181,6 +181,28 @@ TEST_F(FieldPlayerTest, PressingTheTwoClosestNearTheBallGo) {
   EXPECT_FALSE(one_at_a_time.CanGoToBall(w, ball));
 }
 
+// press_defender: the defender presses as the others do, else it keeps its line.
+TEST_F(FieldPlayerTest, TheDefenderPressesOnlyWhenTold) {
+  FieldPlayer::Params params;
+  params.press_players = 3;
+  params.press_distance = 1.0;
+  WorldModel w = Sees();  // the ball at (1, 0)
+  w.x_W = {0.3, 0, 0};    // 0.7 m
+  w.role = Role::kDefender;
+  w.teammates[1].x_W = {0.8, 0, 0};  // two closer ones, going
+  w.teammates[1].going_to_ball = true;
+  w.teammates[2].x_W = {0.9, 0.1, 0};
+  w.teammates[2].going_to_ball = true;
+  const BallKnowledge ball = AssessBall(w, params.ball_known_age, params.teammate_timeout);
+  EXPECT_FALSE(FieldPlayer(params, TestField()).CanGoToBall(w, ball));
+  params.press_defender = true;
+  FieldPlayer pressing(params, TestField());
+  EXPECT_TRUE(pressing.CanGoToBall(w, ball));
+  EXPECT_TRUE(pressing.KeepsGoingToBall(w, ball));
+  w.x_W = {-0.2, 0, 0};  // 1.2 m: beyond press_distance
+  EXPECT_FALSE(pressing.CanGoToBall(w, ball));
+}
+
 TEST_F(FieldPlayerTest, TheDistanceMeasureFavoursAPlayerFacingTheBall) {
   FieldPlayer p(FieldPlayer::Params{}, TestField());
   const Eigen::Vector2d ball(1, 0);

@@ -75,6 +75,14 @@ TEST(PotentialFieldTest, PointsRepelOrAttractAsEquation25) {
   EXPECT_TRUE(PointForce(repel, repel.p).isZero());  // its own place: no direction
 }
 
+TEST(PotentialFieldTest, PointsWithAReachFadeToNothingThere) {
+  const PointSource near{{1, 2}, 0.5, 4.0};
+  EXPECT_TRUE(PointForce(near, {3, 2}).isApprox(Eigen::Vector2d(0.25 * 0.5, 0), 1e-12));  // half way: half eq. (25)
+  EXPECT_TRUE(PointForce(near, {1, 5}).isApprox(Eigen::Vector2d(0, 0.5 / 3 * 0.25), 1e-12));
+  EXPECT_TRUE(PointForce(near, {1, 6}).isZero());   // at the reach
+  EXPECT_TRUE(PointForce(near, {-4, 2}).isZero());  // beyond it
+}
+
 TEST(PotentialFieldTest, SegmentForceIsTheIntegralOfEquation25) {
   // Repulsive and attractive, in any direction; places beside, beyond the ends and behind.
   for (const SegmentSource& s : {SegmentSource{{-0.7, 0.3}, {1.1, -0.4}, 0.8}, SegmentSource{{0.5, 1.0}, {0.5, -1.2}, -1.5},

@@ -238,12 +238,23 @@ std::string ToYaml(const YAML::Node& node) {
   Fail(malformed ? "malformed" : "out_of_range", field, message);
 }
 
-PhysicsParams ParsePhysics(const YAML::Node& tree, const std::string& source) {
-  PhysicsParams params;
+// A parameter tree read as its module's file would be; its errors name `source`.
+template <typename Params>
+Params ParseTree(const YAML::Node& tree, const std::string& source) {
+  Params params;
   try {
     ParamReader reader = ParamReader::FromString(ToYaml(tree), source);
     ReadParams(reader, &params);
     reader.Finish();
+  } catch (const ConfigError& e) {
+    FailFromConfig(e, source);
+  }
+  return params;
+}
+
+PhysicsParams ParsePhysics(const YAML::Node& tree, const std::string& source) {
+  const PhysicsParams params = ParseTree<PhysicsParams>(tree, source);
+  try {
     ValidatePhysicsParams(params, source);
   } catch (const ConfigError& e) {
     FailFromConfig(e, source);
@@ -252,28 +263,13 @@ PhysicsParams ParsePhysics(const YAML::Node& tree, const std::string& source) {
 }
 
 motion::Gait ParseGait(const YAML::Node& tree, const std::string& source) {
-  motion::Gait gait;
-  try {
-    ParamReader reader = ParamReader::FromString(ToYaml(tree), source);
-    gait.source = source;
-    ReadParams(reader, &gait);
-    reader.Finish();
-  } catch (const ConfigError& e) {
-    FailFromConfig(e, source);
-  }
+  motion::Gait gait = ParseTree<motion::Gait>(tree, source);
+  gait.source = source;
   return gait;
 }
 
 CameraModelParams ParseCamera(const YAML::Node& tree, const std::string& source) {
-  CameraModelParams params;
-  try {
-    ParamReader reader = ParamReader::FromString(ToYaml(tree), source);
-    ReadParams(reader, &params);
-    reader.Finish();
-  } catch (const ConfigError& e) {
-    FailFromConfig(e, source);
-  }
-  return params;
+  return ParseTree<CameraModelParams>(tree, source);
 }
 
 motion::Itinerary ParseKick(const YAML::Node& tree, const RobotModel& model,
