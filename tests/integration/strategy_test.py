@@ -22,6 +22,7 @@ potential field, in the team's frame W).
 
 Run alone: UCHILE_BIN=build/default/bin tools/netns-run python3 tests/integration/strategy_test.py
 (UCHILE_STRATEGY_VERBOSE=1 prints more)."""
+import bisect
 import hashlib
 import json
 import math
@@ -43,6 +44,10 @@ GOALIE_DEFENDING = (1, 2)
 FIELD_POSITIONING, FIELD_GOING_TO_BALL, FIELD_LOOKING_TO_OBJECTIVE = 1, 2, 3
 ROLE_GOALIE, ROLE_DEFENDER = 1, 2
 ACTIVITY_ARRIVED = 2
+# [m] field_player.yaml press_distance (1 m) and the robots' ball estimates' error: all three go to
+# the ball only when each is about this near it (the third presses, else it stays back).
+PRESS_REACH = 1.3
+THROW_BLIND = 3.0  # [s] after a ball throw the robots still go where the ball was
 
 
 def _status(data):
@@ -173,21 +178,31 @@ def _longest_shared_role(status, field_players, since):
     return longest
 
 
-def _going_to_ball_shares(status, field_players, since):
-    """Shares of 0.2 s samples with none, one, two and all three field players going to the ball, and
-    of those with none going while one looks where a kick went (§5.5.2: everyone looks after a kick)."""
+def _going_to_ball_shares(status, truth, field_players, since):
+    """Shares of 0.2 s samples with none, one, two and all three field players going to the ball, of
+    those with none going while one looks where a kick went (§5.5.2: everyone looks after a kick), and
+    of those with all three going while one of them is farther than PRESS_REACH from the ball (not
+    counting the THROW_BLIND seconds after the scenario moved the ball: nobody can know it did)."""
     end = min(s[-1]["t"] for s in status.values())
+    times = [t for t, _ in truth]
+    throws = [t for (t, p), (_, q) in zip(truth[1:], truth)
+              if math.hypot(p["ball"][0] - q["ball"][0], p["ball"][1] - q["ball"][1]) > 0.3]
     counts = [0, 0, 0, 0]
-    looking = 0
+    looking = three_far = 0
     t = since
     while t <= end:
         states = [(_latest(status[r], t) or {}).get("state") for r in field_players]
         going = states.count(FIELD_GOING_TO_BALL)
         counts[min(going, 3)] += 1
         looking += going == 0 and FIELD_LOOKING_TO_OBJECTIVE in states
+        if going == 3 and not any(0 <= t - throw < THROW_BLIND for throw in throws):
+            poses = truth[max(0, bisect.bisect_right(times, t) - 1)][1]
+            bx, by = poses["ball"][:2]
+            three_far += any(math.hypot(poses[r][0] - bx, poses[r][1] - by) > PRESS_REACH
+                             for r in field_players if r in poses)
         t += 0.2
     total = sum(counts)
-    return [c / total for c in counts] + [looking / total]
+    return [c / total for c in counts] + [looking / total, three_far / total]
 
 
 def _positions(truth, status, field_players, kickoff):
@@ -241,20 +256,23 @@ def the_team_keeps_playing_with_30_percent_loss():
         result, truth, status = _team(scenario)
         kickoff = _event_time(result, "phase playing")
         field_players = ["blue2", "blue3", "blue4"]
-        nobody, one, two, three, looking = _going_to_ball_shares(status, field_players, kickoff + 1.0)
+        nobody, one, two, three, looking, three_far = _going_to_ball_shares(status, truth, field_players,
+                                                                            kickoff + 1.0)
         longest = _longest_shared_role(status, field_players, kickoff + 1.0)
         goalie = [s for s in status["blue1"] if s["t"] > kickoff + 5.0]
         defends = sum(s["state"] in GOALIE_DEFENDING or s["state"] == 3 for s in goalie) / len(goalie)
         kicks = sum(status[r][-1]["kicks"] for r in field_players)
         print(f"    {scenario}: field players going to the ball: one {one * 100:.0f} % of the time, two "
               f"{two * 100:.0f} %, all three {three * 100:.0f} %, nobody {nobody * 100:.0f} % (looking after a kick "
-              f"{looking * 100:.0f} %); longest shared role {longest:.1f} s; "
+              f"{looking * 100:.0f} %; all three with one farther than {PRESS_REACH} m from the ball "
+              f"{three_far * 100:.0f} %); longest shared role {longest:.1f} s; "
               f"goalie defending or going to the ball {defends * 100:.0f} %; {kicks} kicks", flush=True)
-        # Someone plays the ball nearly all the time; two at once when the second is near the ball
-        # (press_players: 2, field_player.yaml) or learns late that the other goes; the third stays back.
+        # Someone plays the ball nearly all the time; more at once when they are near the ball
+        # (press_players: 3, field_player.yaml) or learn late that another goes; far off, they stay back.
         check(nobody - looking <= 0.15,
               f"{scenario}: nobody went to the ball nor looked after a kick {(nobody - looking) * 100:.0f} % of the time")
-        check(three <= 0.10, f"{scenario}: all three went to the ball {three * 100:.0f} % of the time")
+        check(three_far <= 0.10, f"{scenario}: all three went to the ball, one of them farther than "
+                                 f"{PRESS_REACH} m from it, {three_far * 100:.0f} % of the time")
         check(longest <= 2.0, f"{scenario}: two field players shared a role for {longest:.1f} s")
         check(defends >= 0.8, f"{scenario}: the goalie defended only {defends * 100:.0f} % of the time")
 
