@@ -84,7 +84,7 @@ class Behaviours {
     double defender_line_fraction = 0.45;  ///< of the goal-ball line, from the goal ...
     double area_clearance = 0.25;          ///< [m] ... starting this far beyond the penalty area
     double line_clearance = 0.15;          ///< [m] every place walked to stays this far inside the lines
-    double support_behind = 0.9;           ///< [m] the supporting attacker's point behind the ball
+    double support_behind = 0.9;           ///< [m] the supporting attacker's point behind the ball (< 0: ahead)
     double support_side = 0.8;             ///< [m] ... on the other side of the field's axis
     double attacker_line_length = 0.8;     ///< [m] the attacker's line behind the ball
 

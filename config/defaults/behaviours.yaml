@@ -39,7 +39,7 @@ fields:                     # Figures 14 and 15
   defender_line_fraction: 0.45  # the defender's line: this much of the way from the own goal to the ball,
   area_clearance: 0.25          # m: starting this far beyond the penalty area (a defender in it is penalised)
   line_clearance: 0.15          # m: every place walked to (the place behind the ball too) stays this far inside the lines
-  support_behind: 0.45          # m: the supporting attacker's point behind the ball ...
+  support_behind: 0.45          # m: the supporting attacker's point behind the ball (negative: ahead of it) ...
   support_side: 0.40            # m: ... on the other wing
   attacker_line_length: 0.8     # m: the attacker's ball-goal line behind the ball
 
