@@ -1,35 +1,51 @@
 """The stock lcm-logger records a lockstep run; the recording replayed into a
 fresh perceptual process (through LCM's file:// provider with --replay, and
 through the stock lcm-logplayer) gives byte-identical outputs."""
+import collections
 import os
 import signal
+import sys
 import tempfile
 import time
 
 from harness import binary, check, driver, lcm_url, main, run, start
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vision"))
+import lcm_log  # noqa: E402
+
 OUTPUTS = "blue1/(percepts|localization)"
 INPUTS = "^(blue1/(camera|odometry|tick)|clock)$"
 
 
+FRAMES = 72  # camera frames in 300 ticks
+
+
 def _record(tmp):
+    """A recording with every camera frame and every output of the run. The stock logger on a
+    loaded machine may miss a datagram; the recording, not the replay, is then done again."""
     url = lcm_url("replay-record")
     log = os.path.join(tmp, "run.lcm")
-    logger = start(["lcm-logger", "-q", "-f", f"--lcm-url={url}", log])
-    time.sleep(0.5)
-    # Paced to the wall clock so that the logger, a third process on two cores, keeps up.
-    proc, s = driver(url, "--ticks", "300", "--paced")
-    check(proc.returncode == 0 and s["clean"], f"recorded run failed: {proc.stderr[-1000:]}")
-    time.sleep(0.5)
-    logger.send_signal(signal.SIGINT)
-    logger.wait(timeout=10)
+    for _ in range(3):
+        logger = start(["lcm-logger", "-q", "-f", f"--lcm-url={url}", log])
+        time.sleep(0.5)
+        # Paced to the wall clock so that the logger, a third process on two cores, keeps up.
+        proc, s = driver(url, "--ticks", "300", "--paced")
+        check(proc.returncode == 0 and s["clean"], f"recorded run failed: {proc.stderr[-1000:]}")
+        time.sleep(0.5)
+        logger.send_signal(signal.SIGINT)
+        logger.wait(timeout=10)
+        counts = collections.Counter(channel for _, _, channel, _ in lcm_log.read_events(log))
+        if all(counts[c] == FRAMES for c in ("blue1/camera", "blue1/percepts", "blue1/localization")):
+            return log
+        print(f"    the logger missed messages ({dict(counts)}); recording again", flush=True)
+    check(False, "three recordings in a row missed messages")
     return log
 
 
 def _same(a, b):
     proc = run([binary("log-compare"), "--channels", OUTPUTS, a, b])
     check(proc.returncode == 0, f"outputs differ:\n{proc.stdout}{proc.stderr}")
-    check("blue1/percepts: 72 vs 72 messages, identical" in proc.stdout, proc.stdout)
+    check(f"blue1/percepts: {FRAMES} vs {FRAMES} messages, identical" in proc.stdout, proc.stdout)
 
 
 def a_replayed_log_reproduces_the_perceptual_outputs_byte_for_byte():
@@ -38,7 +54,7 @@ def a_replayed_log_reproduces_the_perceptual_outputs_byte_for_byte():
         # Through the log-replay backend (LCM's file:// provider), outputs to a log file.
         out = os.path.join(tmp, "replay.lcm")
         proc = run([binary("perceptual"), "--replay", log, "--output-url", f"file://{out}?mode=w"])
-        check(proc.returncode == 0 and "end of run after 72 ticks" in proc.stderr, proc.stderr)
+        check(proc.returncode == 0 and f"end of run after {FRAMES} ticks" in proc.stderr, proc.stderr)
         _same(log, out)
 
         # Through the stock lcm-logplayer into a live process on a fresh bus, recorded by lcm-logger.
