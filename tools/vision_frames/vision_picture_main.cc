@@ -85,6 +85,13 @@ int Run(int argc, char** argv) {
       out = argv[++i];
     } else if (arg == "--source-root" && i + 1 < argc) {
       root = argv[++i];
+    } else if (arg == "--help" || arg == "-h") {
+      std::cout << "usage: vision-picture [--out FILE.png] [--source-root DIR]\n"
+                   "One UCHILSIM camera frame (ERS-7) in four panels: the frame, the segmented image, the\n"
+                   "regions, the recognised objects (docs/images/vision_sample.png).\n"
+                   "  --out FILE.png     where to write it (default vision_sample.png)\n"
+                   "  --source-root DIR  the project root with models/ and config/ (default: this checkout)\n";
+      return 0;
     } else {
       throw ConfigError("usage: vision-picture [--out FILE.png] [--source-root DIR]");
     }

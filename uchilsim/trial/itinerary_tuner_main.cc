@@ -40,6 +40,23 @@ void Summary(const char* what, std::vector<double> values) {
               values[values.size() / 2], values.back());
 }
 
+constexpr const char* kUsage =
+    "usage: itinerary-tuner [--root DIR] [--model ERS-7] [--seeds N] [--stand FILE] [--trace]\n"
+    "                       [--grab-x M] [--spawned] [--settle N] [--grid MM] FILE...\n"
+    "Plays itinerary files (config/motions/<model>/*.yaml) in UCHILSIM's physics through the\n"
+    "motion engine's path and prints what they did: a kick's ball distance and direction, a\n"
+    "get-up's time to stand, where a grab holds the ball.\n"
+    "  --root DIR    the project root with models/ and config/ (default: the current directory)\n"
+    "  --model NAME  the robot model (default ERS-7)\n"
+    "  --seeds N     runs per file (default 10), each jittered by its seed\n"
+    "  --grid MM     kicks: the ball on the 3 x 3 grid {-MM, 0, +MM} mm around the kick point,\n"
+    "                nine runs per seed\n"
+    "  --stand FILE  the stand itinerary (default config/motions/<model>/stand.yaml)\n"
+    "  --spawned     start kicks in the stand posture, not from the walk's stand\n"
+    "  --settle N    frames of settling before the itinerary\n"
+    "  --grab-x M    a grab: the ball's start, metres ahead (dribble_grab: 0.165)\n"
+    "  --trace       body, head, joints and ball every 4th frame\n";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,9 +89,19 @@ int main(int argc, char** argv) {
       trace = true;
     } else if (arg == "--stand" && a + 1 < argc) {
       stand_file = argv[++a];
+    } else if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (arg.starts_with("-")) {
+      std::fprintf(stderr, "itinerary-tuner: unknown option or missing value: %s\n%s", arg.c_str(), kUsage);
+      return 2;
     } else {
       files.push_back(arg);
     }
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "itinerary-tuner: no itinerary FILE given\n%s", kUsage);
+    return 2;
   }
   try {
     const RobotModel model =
