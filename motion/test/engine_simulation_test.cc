@@ -23,8 +23,8 @@ constexpr double kDeg = std::numbers::pi / 180;
 
 // Ten seeds per kick: the ball anywhere within the kick's tolerance of its kick
 // point (uniform over the disc, from a seeded std::mt19937_64), put there in R
-// as the kick starts (where strategy would have brought it). Every kick, the
-// side kicks too, must roll it at least 1.5 m (docs/motion.md).
+// as the kick starts (where strategy would have brought it). The side kicks
+// must roll it at least 1.5 m, the forward kick (evolved) 3 m (docs/motion.md).
 void ExpectKicks(double direction_deg, double min_distance) {
   std::vector<double> distances;
   double worst_error = 0;
@@ -76,7 +76,7 @@ void ExpectKicks(double direction_deg, double min_distance) {
 }
 
 TEST(EngineSimulationTest, AKickRequestSendsTheBallTheWayAsked) {
-  ExpectKicks(0.0, 1.5);
+  ExpectKicks(0.0, 3.0);
   ExpectKicks(90.0, 1.5);
   ExpectKicks(-90.0, 1.5);
 }

@@ -12,6 +12,15 @@
 # point could fall short (1.45 m) and going straight back to the stand from the
 # lunge could topple the robot: the front legs are now drawn back first, and
 # the tolerance is 8 mm (ten seeds: rig 1.53-1.84 m, engine 1.57-1.83 m).
+#
+# The strike is evolved (tools/learning/evolve_kick.py --kick kick_forward_head
+# --trials 200, CMA-ES on the first three keyframes, left-right symmetric): the
+# rear legs spread and bend (abductors 16-29 deg) so the body pitches further
+# and the lunge carries more of its weight into the ball. On the learning rig
+# 3.79 m mean against 1.66 m; through the engine, ten seeds anywhere within the
+# 8 mm tolerance: 3.48-4.10 m, direction within 2.3 deg, the robot standing
+# (engine_simulation_test). From the centre spot it reaches the goal.
+
 name: kick_forward_head
 kind: kick
 joints: [head_tilt, head_pan, head_nod,
@@ -24,12 +33,12 @@ kick:
   ball_R: [0.200, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
   tolerance: 0.008        # [m]
   direction_deg: 0        # straight ahead
-  distance: 1.75          # [m] typical roll on the carpet (median of ten seeds)
+  distance: 3.94          # [m] typical roll on the carpet (median of ten seeds)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee
-  - [25,     -72,    0, -15,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # nose down, face down
-  - [20,     -75,    0,  40, -100,   8, 122,   -100,   8, 122,     -2,   8,  21,     -2,   8,  21]  # strike: nod up, lunge
-  - [25,     -75,    0,  40, -100,   8, 122,   -100,   8, 122,     -2,   8,  21,     -2,   8,  21]  # follow through
+  - [33,     -75,    0,  -2.5, -27.1, 2.8, 122,  -27.1, 2.8, 122,  -15.3, 29.3, 11.4,  -15.3, 29.3, 11.4]  # nose down, face down, rear legs spread
+  - [20,     -75,    0,  45,  -99.8, 9.9, 122,  -99.8, 9.9, 122,   15.3, 15.9, 22.8,   15.3, 15.9, 22.8]  # strike: nod up, lunge, rear legs push
+  - [13,     -75,    0,  33.2, -96.3, 8.3, 122,  -96.3, 8.3, 122,   -8.5, 21.2, 11.6,   -8.5, 21.2, 11.6]  # follow through
   - [40,     -75,    0,  40,  -28,   8, 122,    -28,   8, 122,     -2,   8,  21,     -2,   8,  21]  # front legs drawn back under the body, then
   - [60,       0,    0,   0,  -23,   8,  53,    -23,   8,  53,    -26,   8,  65,    -26,   8,  65]  # back to stand (straight from the lunge it could topple)

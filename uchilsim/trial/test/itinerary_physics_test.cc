@@ -83,8 +83,9 @@ TEST(ItineraryPhysics, StandHoldsTheBodyLevelAtItsHeight) {
   EXPECT_NEAR(rig.stand_height(), 0.137, 0.01);
 }
 
-TEST(ItineraryPhysics, ForwardHeadKickSendsTheBallOneAndAHalfMetresStraightAhead) {
-  ExpectKick("kick_forward_head", 1.5, 20 * kDeg);
+// The evolved strike (config/motions/ers7/kick_forward_head.yaml) rolls it 3.4-4 m.
+TEST(ItineraryPhysics, ForwardHeadKickSendsTheBallThreeMetresStraightAhead) {
+  ExpectKick("kick_forward_head", 3.0, 20 * kDeg);
 }
 TEST(ItineraryPhysics, LeftSideKickSendsTheBallOneAndAHalfMetresToTheLeft) {
   ExpectKick("kick_left_side", 1.5, 20 * kDeg);
