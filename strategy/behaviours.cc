@@ -389,9 +389,17 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
         enter(Stage::kPush);
       }
       break;
-    case Stage::kApproach:
-      if (distance < params_.near_distance && behind < params_.align_cone) enter(Stage::kLineUp);
+    case Stage::kApproach: {
+      // Behind the ball a forward kick is lined up; beside it a side kick, there
+      // and then, without walking round the ball first (§5.3.1 "Kick": the kick
+      // chosen to approach the ball with).
+      const bool beside = std::abs(behind - std::numbers::pi / 2) < params_.side_cone &&
+                          std::any_of(kicks_.begin(), kicks_.end(), [&](const KickOption& k) {
+                            return std::abs(k.direction) >= params_.side_kick_angle;
+                          });
+      if (distance < params_.near_distance && (behind < params_.align_cone || beside)) enter(Stage::kLineUp);
       break;
+    }
   }
 
   switch (stage_) {
@@ -657,6 +665,7 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ParamReader& kick = reader.Child("kick");
   ReadInRange(kick, "near_distance", 0.1, 2.0, "m", &p->near_distance);
   ReadInRange(kick, "align_cone", 0.0, 3.2, "rad", &p->align_cone);
+  ReadInRange(kick, "side_cone", 0.0, 1.5, "rad", &p->side_cone);
   ReadInRange(kick, "position_tolerance", 0.001, 0.2, "m", &p->kick_position_tolerance);
   ReadInRange(kick, "line_up_tolerance", 0.001, 0.2, "m", &p->line_up_tolerance);
   ReadInRange(kick, "heading_tolerance", 0.001, 1.0, "rad", &p->kick_heading_tolerance);

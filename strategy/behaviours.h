@@ -91,12 +91,13 @@ class Behaviours {
     // Going to the ball and kicking.
     double near_distance = 0.35;    ///< [m] closer, the kick is lined up on vision's ball
     double align_cone = 0.45;       ///< [rad] behind the ball: robot-ball against ball-target
+    double side_cone = 0.35;        ///< [rad] beside it (that angle 90 deg, either side): a side kick is lined up there
     double kick_position_tolerance = 0.030;  ///< [m] ball from the kick's point, standing
     double line_up_tolerance = 0.008;        ///< [m] ... walking: stop and check
     double kick_heading_tolerance = 0.12;    ///< [rad]
     double settle_time = 0.3;       ///< [s] standing before the last check (vision catches up)
     double aim_time = 0.6;          ///< [s] then looking at the target before kicking
-    double far_distance = 1.6;      ///< [m] a kick target farther away is kicked at without aiming ...
+    double far_distance = 3.0;      ///< [m] a kick target farther away is kicked at without aiming ...
     double far_heading_tolerance = 0.35;  ///< [rad] ... within this (forward is what counts there)
     double blocked_check_time = 0.5;  ///< [s] after a kick, where vision sees the ball then tells ...
     double blocked_distance = 0.3;    ///< [m] ... a kick that moved it less than this was blocked: ...
@@ -116,7 +117,7 @@ class Behaviours {
     double vision_ball_age = 0.4;   ///< [s] older own sightings are not lined up on (nor followed by the head)
     double tracking_head_speed = 0.9;  ///< Ball Tracking: the head at this fraction of its speed limits
     double ball_memory = 2.0;       ///< [s] an own sighting this recent, carried by odometry, beats the pose's
-    double goal_sight_age = 2.0;    ///< [s] a sighting of the opponent goal this recent aims kicks at it
+    double goal_sight_age = 8.0;    ///< [s] a sighting of the opponent goal this recent (carried by odometry) aims kicks at it
 
     // Searching and looking.
     double search_turn_rate = 1.2;  ///< [rad/s] Turn Continuously

@@ -53,9 +53,14 @@ int FieldPlayer::CloserTeammates(const WorldModel& world, const Eigen::Vector2d&
 
 bool FieldPlayer::Presses(const WorldModel& world, const BallKnowledge& ball, double own, double margin) const {
   // Pressing: near the ball, one of the press_players closest goes as well;
-  // the defender keeps its line unless press_defender.
-  return params_.press_players > 1 && (params_.press_defender || world.role != Role::kDefender) &&
-         (ball.p_W_ball - world.x_W.head<2>()).norm() < params_.press_distance &&
+  // the defender keeps its line unless press_defender. In the opponent half
+  // the others come from farther (press_distance_ahead): there every robot of
+  // a chasing team is at the ball.
+  const bool defender = world.role == Role::kDefender;
+  const double reach = ball.p_W_ball.x() > 0 && !defender ? std::max(params_.press_distance, params_.press_distance_ahead)
+                                                           : params_.press_distance;
+  return params_.press_players > 1 && (params_.press_defender || !defender) &&
+         (ball.p_W_ball - world.x_W.head<2>()).norm() < reach &&
          CloserTeammates(world, ball.p_W_ball, own, margin) < params_.press_players;
 }
 
@@ -186,6 +191,7 @@ void ReadParams(ParamReader& reader, FieldPlayer::Params* params) {
     throw ConfigError(reader.Where("press_players") + ": expected 1 .. 3, got " + std::to_string(params->press_players));
   }
   ReadInRange(reader, "press_distance", 0.0, 10.0, "m", &params->press_distance);
+  ReadInRange(reader, "press_distance_ahead", 0.0, 10.0, "m", &params->press_distance_ahead);
   reader.Read("press_defender", &params->press_defender);
   ReadInRange(reader, "angle_weight", 0.0, 5.0, "m/rad", &params->angle_weight);
   ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);

@@ -53,6 +53,7 @@ class FieldPlayer {
         0.20;  ///< [m] a teammate going too must be this much closer to stop this one (no dithering)
     int press_players = 1;        ///< field players at the ball at once, the closest ones (1: the report's one at a time)
     double press_distance = 1.0;  ///< [m] ... the others only this near it
+    double press_distance_ahead = 0.0;  ///< [m] ... or this near in the opponent half (not the defender)
     bool press_defender = false;  ///< the defender presses too (else it keeps its line)
     double angle_weight =
         0.20;  ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)

@@ -46,13 +46,14 @@ fields:                     # Figures 14 and 15
 kick:                       # "Go to the Ball and Kick it to an Objective"
   near_distance: 0.35       # m: nearer, the kick is lined up on the ball as vision sees it
   align_cone: 0.45          # rad: behind the ball (robot-ball against ball-target)
+  side_cone: 0.35           # rad: beside it (that angle 90 deg, either side) a side kick is lined up there (0: walk round to behind)
   line_up_tolerance: 0.008  # m: walking, the ball this near the kick's point and ...
   heading_tolerance: 0.12   # rad: ... the kick this near the target's direction (wider at a near goal): stop and check
   settle_time: 0.3          # s standing still (stopping moves the robot), then ...
-  position_tolerance: 0.030 # m: ... go on if the ball is still this near the kick's point:
+  position_tolerance: 0.030 # m: ... go on if the ball is still this near the kick's point
   goal_margin: 0.15         # m: at the goal the kick may aim anywhere in its mouth but this near a post
   aim_time: 0.6             # s looking at the target (the opponent goal as vision sees it), then kick if aimed
-  far_distance: 1.6         # m: a target farther away is kicked at without aiming, ...
+  far_distance: 3.0         # m: a target farther away is kicked at without aiming, ...
   far_heading_tolerance: 0.35  # rad: ... this near its direction (forward is what counts there)
   blocked_check_time: 0.5   # s after a kick vision looks where the ball is: ...
   blocked_distance: 0.3     # m: ... moved less than this, the kick hit a robot beyond it: ...
@@ -71,7 +72,7 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   vision_ball_age: 0.4      # s: an own sighting older than this is not lined up on (nor followed by the head)
   tracking_head_speed: 0.9  # Ball Tracking moves the head at this fraction of its joints' speed limits
   ball_memory: 2.0          # s: an own sighting this recent (carried by odometry) beats the pose's ball
-  goal_sight_age: 2.0       # s: kicks at the opponent goal aim where vision saw it this recently
+  goal_sight_age: 8.0       # s: kicks at the opponent goal aim where vision saw it this recently (carried by odometry: lining up again after an aim goes by what the aim saw)
 
 search:                     # "Field Search Ball", "Localization Help"
   turn_rate: 1.2            # rad/s, Turn Continuously

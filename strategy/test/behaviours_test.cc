@@ -196,6 +196,51 @@ TEST(BehavioursTest, ARobotSeenBeyondTheBallClosesTheKickIntoIt) {
   }
 }
 
+// Beside the ball (a quarter turn from behind it), facing it: the side kick
+// that sends it at the target is lined up there and then; with side_cone 0
+// the robot first walks round toward behind the ball, and kicks later.
+TEST(BehavioursTest, BesideTheBallASideKickIsLinedUpWithoutWalkingRound) {
+  const FieldSpec field = Field();
+  const Eigen::Vector2d target(field.length / 2, 0);
+  struct Run {
+    double took = 0, farthest = 0, kick_direction = 0, way = 0;
+  };
+  const auto run = [&](double side, double cone) {
+    Behaviours::Params params = ShippedParams();
+    params.side_cone = cone;
+    Behaviours behaviours(params, field, Kicks());
+    KinematicRobot robot;
+    robot.ball = {0.5, 0.0};
+    const Eigen::Vector2d start(0.5, side * 0.3);
+    robot.world.x_W = {start.x(), start.y(), -side * std::numbers::pi / 2};  // facing the ball
+    MotionRequest r;
+    Run out;
+    for (int i = 0; i < 30 * 125 && r.body != MotionRequest::Body::kKick; ++i) {
+      robot.See();
+      behaviours.GoToBallAndKick(robot.world, target, true, &r);
+      robot.Move(r, 0.008);
+      out.farthest = std::max(out.farthest, (robot.world.x_W.head<2>() - start).norm());
+    }
+    EXPECT_EQ(r.body, MotionRequest::Body::kKick);
+    out.took = robot.world.time;
+    out.kick_direction = behaviours.kick() ? behaviours.kick()->direction : 0.0;
+    out.way = std::remainder(robot.world.x_W.z() + out.kick_direction, 2 * std::numbers::pi);
+    return out;
+  };
+  const Behaviours::Params params = ShippedParams();
+  for (const double side : {1.0, -1.0}) {
+    const Run beside = run(side, params.side_cone), round = run(side, 0.0);
+    const std::string where = "from side " + std::to_string(side);
+    EXPECT_GE(std::abs(beside.kick_direction), params.side_kick_angle) << where << ": a side kick";
+    EXPECT_LT(std::abs(beside.way), params.kick_heading_tolerance) << where << ": at the goal";
+    EXPECT_LT(beside.farthest, 0.15) << where << ": lined up where it stood";
+    EXPECT_GT(round.farthest, 0.2) << where << ": with side_cone 0 it walked round the ball";
+    EXPECT_LT(beside.took, round.took - 1.0) << where;
+    std::printf("%s: kicked after %.1f s, %.2f m from where it stood (walking round: %.1f s, %.2f m)\n",
+                where.c_str(), beside.took, beside.farthest, round.took, round.farthest);
+  }
+}
+
 // A player far from the ball, its teammates round the ball: their repulsion
 // fades within teammate_reach, so it walks toward the ball, not away from it
 // into the far corner (three teammates' eq. (25) outweighed the ball there).

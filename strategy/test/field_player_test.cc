@@ -181,6 +181,35 @@ TEST_F(FieldPlayerTest, PressingTheTwoClosestNearTheBallGo) {
   EXPECT_FALSE(one_at_a_time.CanGoToBall(w, ball));
 }
 
+// press_distance_ahead: in the opponent half (+x of W) the supporting
+// attacker comes from farther than press_distance; the defender does not; in
+// the own half nobody does.
+TEST_F(FieldPlayerTest, InTheOpponentHalfPlayersPressFromFarther) {
+  FieldPlayer::Params params;
+  params.press_players = 3;
+  params.press_distance = 1.0;
+  params.press_distance_ahead = 2.0;
+  params.press_defender = true;
+  FieldPlayer p(params, TestField());
+  WorldModel w = Sees();  // the ball at (1, 0): the opponent half
+  w.x_W = {-0.6, 0, 0};   // 1.6 m from it
+  w.role = Role::kSupportingAttacker;
+  w.teammates[1].x_W = {0.8, 0, 0};  // the closest, going
+  w.teammates[1].going_to_ball = true;
+  BallKnowledge ball = AssessBall(w, params.ball_known_age, params.teammate_timeout);
+  EXPECT_TRUE(p.CanGoToBall(w, ball));
+  w.role = Role::kDefender;
+  EXPECT_FALSE(p.CanGoToBall(w, ball)) << "the defender presses within press_distance only";
+  w.role = Role::kSupportingAttacker;
+  w.x_W = {-1.2, 0, 0};  // 2.2 m
+  EXPECT_FALSE(p.CanGoToBall(w, ball));
+  // The same 1.6 m in the own half.
+  ball.p_W_ball = {-1.0, 0};
+  w.x_W = {-2.6, 0, 0};
+  w.teammates[1].x_W = {-1.2, 0, 0};
+  EXPECT_FALSE(p.CanGoToBall(w, ball));
+}
+
 // press_defender: the defender presses as the others do, else it keeps its line.
 TEST_F(FieldPlayerTest, TheDefenderPressesOnlyWhenTold) {
   FieldPlayer::Params params;
