@@ -8,15 +8,13 @@ import sys
 import tempfile
 import time
 
-from harness import binary, check, driver, lcm_url, main, run, start
+from harness import Failure, binary, check, driver, lcm_url, main, run, start
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vision"))
 import lcm_log  # noqa: E402
 
 OUTPUTS = "blue1/(percepts|localization)"
 INPUTS = "^(blue1/(camera|odometry|tick)|clock)$"
-
-
 FRAMES = 72  # camera frames in 300 ticks
 
 
@@ -38,8 +36,7 @@ def _record(tmp):
         if all(counts[c] == FRAMES for c in ("blue1/camera", "blue1/percepts", "blue1/localization")):
             return log
         print(f"    the logger missed messages ({dict(counts)}); recording again", flush=True)
-    check(False, "three recordings in a row missed messages")
-    return log
+    raise Failure("three recordings in a row missed messages")
 
 
 def _same(a, b):
