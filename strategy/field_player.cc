@@ -57,8 +57,9 @@ bool FieldPlayer::Presses(const WorldModel& world, const BallKnowledge& ball, do
   // the others come from farther (press_distance_ahead): there every robot of
   // a chasing team is at the ball.
   const bool defender = world.role == Role::kDefender;
-  const double reach = ball.p_W_ball.x() > 0 && !defender ? std::max(params_.press_distance, params_.press_distance_ahead)
-                                                           : params_.press_distance;
+  const bool ahead = ball.p_W_ball.x() > 0 && !defender;
+  const double reach =
+      ahead ? std::max(params_.press_distance, params_.press_distance_ahead) : params_.press_distance;
   return params_.press_players > 1 && (params_.press_defender || !defender) &&
          (ball.p_W_ball - world.x_W.head<2>()).norm() < reach &&
          CloserTeammates(world, ball.p_W_ball, own, margin) < params_.press_players;
