@@ -1,7 +1,7 @@
 # Forward head kick (report §5.3.1 "Kick"). The front folds down (front knees at
 # 122 deg, the limit) and the rear rises (rear legs nearly straight), pitching the
-# body nose down so the lowered head sits just behind the ball, face down (tilt
-# -72, nod -15). The strike nods the face up and forward at the nod servo's top
+# body nose down so the lowered head sits just behind the ball, face down
+# (hand-tuned: tilt -72, nod -15). The strike nods the face up and forward at the nod servo's top
 # speed (5.8 rad/s) while the neck tilts to -75: the face hits the ball a little
 # above its centre and it leaves rolling. With the nod the front legs swing far
 # forward (rotators -28 to -100 deg over the same 20 frames the nod takes): the
@@ -13,9 +13,11 @@
 # lunge could topple the robot: the front legs are now drawn back first, and
 # the tolerance is 8 mm (ten seeds: rig 1.53-1.84 m, engine 1.57-1.83 m).
 #
-# The strike is evolved (tools/learning/evolve_kick.py --kick kick_forward_head
-# --trials 200, CMA-ES on the first three keyframes, left-right symmetric): the
-# rear legs spread and bend (abductors 16-29 deg) so the body pitches further
+# The first three rows, crouch, strike and follow-through, are now evolved
+# (tools/learning/evolve_kick.py --kick kick_forward_head --trials 200: CMA-ES on
+# their angles and frame counts, left-right symmetric, from the hand-tuned
+# rows): the face starts less far down (nod -2.5),
+# the rear legs spread and bend (abductors 16-29 deg) so the body pitches further
 # and the lunge carries more of its weight into the ball. On the learning rig
 # 3.79 m mean against 1.66 m; through the engine, ten seeds anywhere within the
 # 8 mm tolerance: 3.48-4.10 m, direction within 2.3 deg, the robot standing
