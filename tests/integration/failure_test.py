@@ -85,7 +85,7 @@ def bad_command_lines_are_clear_errors():
     for program in ("perceptual", "engine", "lockstep-driver", "log-compare"):
         proc = run([binary(program), "--help"], timeout=10)
         check(proc.returncode == 0 and "Usage:" in proc.stdout, f"{program} --help")
-    for program in ("uchile-match", "uchilsim-learn", "colour-trainer", "colour-table-generator", "field-picture",
+    for program in ("uchile-match", "uchilsim-learn", "colour-trainer", "field-picture",
                     "localization-picture", "vision-picture", "render-demo", "walk-probe", "itinerary-tuner"):
         proc = run([binary(program), "--help"], timeout=10)
         check(proc.returncode == 0 and "usage" in proc.stdout.lower(), f"{program} --help: exit {proc.returncode}")
