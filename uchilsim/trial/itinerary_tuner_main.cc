@@ -1,17 +1,12 @@
 // itinerary-tuner: plays itinerary files in the physics over several seeds and
 // prints what they did (kick: ball distance and direction; get-up: time to
 // stand). For designing and tuning config/motions/<model>/*.yaml; a parameter
-// sweep writes variants of a file and runs them all.
-//   itinerary-tuner [--root DIR] [--model ERS-7] [--seeds N] [--stand FILE] [--trace]
-//                   [--grab-x M] [--spawned] [--settle N] [--grid MM] FILE...
+// sweep writes variants of a file and runs them all. The options: kUsage below.
 // Kicks are played through the motion engine (ItineraryRig, RigSetup::from_walk_stand:
 // the walk's stand, the library's `stand`, the settle, the kick), the ball put
-// at the kick point in R as the kick starts (jittered as the seed says);
-// --spawned starts the rig's kicks straight in the stand posture (R the start
-// pose) instead of from the walk's stand as the engine does; --settle N frames.
-// --grid MM puts the ball, seed after seed, on the 3 x 3 grid of offsets
-// {-MM, 0, +MM} mm forward and sideways of the kick point (9 runs per seed
-// count: --seeds 1 --grid 15 is nine runs).
+// at the kick point in R as the kick starts (jittered as the seed says, or on
+// the --grid of offsets); --spawned starts them in the stand posture instead
+// (R the start pose).
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
