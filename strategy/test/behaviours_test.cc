@@ -196,6 +196,78 @@ TEST(BehavioursTest, ARobotSeenBeyondTheBallClosesTheKickIntoIt) {
   }
 }
 
+// Behind the ball, a robot vision sees just beyond it: playing through the
+// press, the robot walks the ball on at once; otherwise (or with nobody
+// there) it lines a kick up, standing to check and aim first.
+TEST(BehavioursTest, BehindTheBallInAPressThePlayerPushesItOn) {
+  const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
+  const Eigen::Vector2d target(field.length / 2, 0);
+  for (const bool through_press : {false, true}) {
+    for (const bool robot_there : {false, true}) {
+      Behaviours behaviours(params, field, Kicks());
+      KinematicRobot robot;
+      robot.ball = {0.5, 0.0};
+      robot.world.x_W = {0.2, 0.0, 0.0};
+      const Eigen::Vector2d p_W_other(0.75, 0.05);
+      MotionRequest r;
+      bool pushed = false, stood = false;
+      for (int i = 0; i < 125 && !pushed; ++i) {
+        robot.See();
+        robot.world.robots.clear();
+        if (robot_there) robot.world.robots.push_back({ToR(robot.world.x_W, p_W_other), 0.05});
+        behaviours.GoToBallAndKick(robot.world, target, true, &r, through_press);
+        pushed = behaviours.activity() == Behaviours::Activity::kPushing;
+        stood = stood || r.body == MotionRequest::Body::kStand;
+        robot.Move(r, 0.008);
+      }
+      const std::string what = std::string(through_press ? "through the press" : "waiting") +
+                               (robot_there ? ", robot there" : ", nobody there");
+      EXPECT_EQ(pushed, through_press && robot_there) << what;
+      if (pushed) {
+        EXPECT_NEAR(r.walk.forward, params.push_speed, 1e-9) << what << ": walks into the ball";
+        EXPECT_FALSE(stood) << what << ": without stopping first";
+        EXPECT_LT(robot.world.time, 0.1) << what;
+      }
+    }
+  }
+}
+
+// Beside the ball, lining a side kick up with a robot near the ball (not in
+// the kick's way): playing through the press, the kick goes off as soon as
+// it is roughly lined up, without the stop, the check and the look.
+TEST(BehavioursTest, InAPressARoughlyLinedUpKickGoesOffAtOnce) {
+  const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
+  const Eigen::Vector2d target(field.length / 2, 0);
+  double took[2] = {0, 0};
+  for (const bool through_press : {false, true}) {
+    Behaviours behaviours(params, field, Kicks());
+    KinematicRobot robot;
+    robot.ball = {0.5, 0.0};
+    robot.world.x_W = {0.5, 0.3, -std::numbers::pi / 2};  // beside it, facing it
+    const Eigen::Vector2d p_W_other(0.3, -0.25);          // behind the ball, the other side
+    MotionRequest r;
+    bool settled = false;
+    for (int i = 0; i < 30 * 125 && r.body != MotionRequest::Body::kKick; ++i) {
+      robot.See();
+      robot.world.robots.clear();
+      robot.world.robots.push_back({ToR(robot.world.x_W, p_W_other), 0.05});
+      behaviours.GoToBallAndKick(robot.world, target, true, &r, through_press);
+      settled = settled || behaviours.activity() == Behaviours::Activity::kSettling;
+      robot.Move(r, 0.008);
+    }
+    const char* what = through_press ? "through the press" : "waiting";
+    ASSERT_EQ(r.body, MotionRequest::Body::kKick) << what;
+    EXPECT_EQ(settled, !through_press) << what;
+    ASSERT_NE(behaviours.kick(), nullptr);
+    EXPECT_LT((robot.world.p_R_ball - behaviours.kick()->ball_R).norm(), params.contest_tolerance) << what;
+    took[through_press] = robot.world.time;
+  }
+  EXPECT_LT(took[1], took[0] - 0.3) << "no stop, check and look";
+  std::printf("kicked after %.2f s through the press, %.2f s waiting\n", took[1], took[0]);
+}
+
 // Beside the ball (a quarter turn from behind it), facing it: the side kick
 // that sends it at the target is lined up there and then; with side_cone 0
 // the robot first walks round toward behind the ball, and kicks later.
