@@ -34,9 +34,6 @@ struct BehaviourCommand {
   /// The robot should help its localization (report §5.1.2: its pose
   /// uncertainty is too high and it is not kicking).
   bool localize = false;
-  /// kGoToBallAndKick: a press at the ball is played through (pushed through,
-  /// or kicked at once) rather than waited out; the team's field players do.
-  bool through_press = false;
 };
 
 /// The conditions of report §5.5.1 and §5.5.2 that fire transitions.

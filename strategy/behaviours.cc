@@ -324,17 +324,8 @@ bool Behaviours::RobotInKickPath(const WorldModel& world, const Eigen::Vector2d&
   return false;
 }
 
-bool Behaviours::BallContested(const WorldModel& world, const Eigen::Vector2d& ball_R) const {
-  if (params_.contest_distance <= 0) return false;
-  for (const RobotSighting& r : world.robots) {
-    if (r.age > params_.robot_sight_age) break;  // newest first
-    if ((r.p_R - ball_R).norm() < params_.contest_distance) return true;
-  }
-  return false;
-}
-
 void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_kick_target, bool avoid_area,
-                                 MotionRequest* out, bool through_press) {
+                                 MotionRequest* out) {
   const double now = world.time;
   // A kick at the opponent goal aims at its back, not at its mouth: a ball on
   // the goal line is then still played into the goal, not along the line.
@@ -352,15 +343,10 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   const double distance = ball_R.norm();
   const Eigen::Vector2d robot_to_ball = ball_W - world.x_W.head<2>();
   const double behind = std::acos(std::clamp(Unit(robot_to_ball, u).dot(u), -1.0, 1.0));
-  // Pushing the ball on: walking into it from behind, the ball before the chest.
+  // Pushing the ball on: walking into it, facing the target, the ball before the chest.
   const double target_heading = Heading(p_W_target - ball_W);
-  const bool pushable = behind < params_.push_cone && std::abs(ball_R.y()) < params_.push_width && ball_R.x() > 0 &&
-                        ball_R.x() < 0.35;
-  // In a press a lined-up kick seldom gets off, and when it does, it hits the
-  // robot beyond the ball: behind it, walk the ball on through the press.
-  const bool contested = through_press && BallContested(world, ball_R);
-  const bool push_through = contested && params_.contest_cone > 0 && distance < params_.near_distance &&
-                            behind < params_.contest_cone;
+  const bool pushable = std::abs(Wrap(target_heading - world.x_W.z())) < params_.push_cone &&
+                        std::abs(ball_R.y()) < params_.push_width && ball_R.x() > 0 && ball_R.x() < 0.35;
   auto enter = [&](Stage s) {
     stage_ = s;
     stage_since_ = now;
@@ -399,7 +385,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
     case Stage::kLineUp:
       if (distance > params_.near_distance + 0.15 && stage_ != Stage::kAim) {
         enter(Stage::kApproach);
-      } else if (now - stage_since_ > params_.align_timeout || (push_through && stage_ != Stage::kAim)) {
+      } else if (now - stage_since_ > params_.align_timeout) {
         enter(Stage::kPush);
       }
       break;
@@ -411,11 +397,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
                           std::any_of(kicks_.begin(), kicks_.end(), [&](const KickOption& k) {
                             return std::abs(k.direction) >= params_.side_kick_angle;
                           });
-      if (push_through) {
-        enter(Stage::kPush);
-      } else if (distance < params_.near_distance && (behind < params_.align_cone || beside)) {
-        enter(Stage::kLineUp);
-      }
+      if (distance < params_.near_distance && (behind < params_.align_cone || beside)) enter(Stage::kLineUp);
       break;
     }
   }
@@ -501,14 +483,6 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
                            std::atan2(std::max(0.0, field_.goal_width / 2 - params_.goal_margin), to_target))
                 : params_.kick_heading_tolerance;
   const bool aimed = std::abs(heading_error) < tolerance;
-  // Contested, the ball does not wait for a stop, a check and an aim: a kick
-  // roughly lined up goes off at once, toward the target's side of the field.
-  if (contested && fresh && std::abs(heading_error) < std::max(tolerance, params_.far_heading_tolerance) &&
-      offset.norm() < params_.contest_tolerance && stage_ == Stage::kLineUp) {
-    kick_ball_R_ = ball_R;
-    kick();
-    return;
-  }
   if (stage_ == Stage::kAim) {
     // Standing, the ball checked: a last look at the target (vision's goal
     // beats the pose's heading), then kick, or turn again.
@@ -614,7 +588,7 @@ void Behaviours::RunBehaviour(const BehaviourCommand& command, const WorldModel&
                               const TeamFrame& frame, MotionRequest* out) {
   switch (command.behaviour) {
     case HighLevelBehaviour::kGoToBallAndKick:
-      GoToBallAndKick(world, command.p_W_kick_target, role != Role::kGoalie, out, command.through_press);
+      GoToBallAndKick(world, command.p_W_kick_target, role != Role::kGoalie, out);
       return;  // no localization help while attempting a kick (§5.1.2)
     case HighLevelBehaviour::kLookKickTarget: {
       low_level::StandStill(out);
@@ -714,9 +688,6 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "push_speed", 0.0, 1.0, "m/s", &p->push_speed);
   ReadInRange(kick, "push_cone", 0.0, 3.2, "rad", &p->push_cone);
   ReadInRange(kick, "push_width", 0.0, 0.5, "m", &p->push_width);
-  ReadInRange(kick, "contest_distance", 0.0, 2.0, "m", &p->contest_distance);
-  ReadInRange(kick, "contest_cone", 0.0, 3.2, "rad", &p->contest_cone);
-  ReadInRange(kick, "contest_tolerance", 0.0, 0.2, "m", &p->contest_tolerance);
   ReadInRange(kick, "vision_ball_age", 0.0, 5.0, "s", &p->vision_ball_age);
   ReadInRange(kick, "tracking_head_speed", 0.05, 1.0, "", &p->tracking_head_speed);
   ReadInRange(kick, "goal_sight_age", 0.0, 10.0, "s", &p->goal_sight_age);

@@ -112,9 +112,6 @@ class Behaviours {
     double push_cone = 0.35;        ///< [rad] pushing: the robot faces the ball's way to the target this well
     double push_width = 0.05;       ///< [m] ... and has the ball this near its middle
     double align_timeout = 5.0;     ///< [s] lining up longer than this: push the ball on instead
-    double contest_distance = 0.0;  ///< [m] a robot vision saw (robot_sight_age) this near the ball contests it: ...
-    double contest_cone = 0.6;      ///< [rad] ... then, this well behind the ball (near_distance), push it on (0: never) ...
-    double contest_tolerance = 0.0; ///< [m] ... or lining up, kick at once with the ball this near the kick's point
     double push_time = 4.0;         ///< [s] of pushing before lining up again
     double push_speed = 0.25;       ///< [m/s]
     double vision_ball_age = 0.4;   ///< [s] older own sightings are not lined up on (nor followed by the head)
@@ -162,10 +159,9 @@ class Behaviours {
                      motion::MotionRequest* out);
   /// Head only (and Stand Still when told to): the ball.
   void BallTracking(const WorldModel& world, motion::MotionRequest* out) const;
-  /// Body and head: to the ball, kick it toward `p_W_target`; `through_press`:
-  /// with a robot at the ball, push it on or kick at once (contest_*).
+  /// Body and head: to the ball, kick it toward `p_W_target`.
   void GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_target, bool avoid_area,
-                       motion::MotionRequest* out, bool through_press = false);
+                       motion::MotionRequest* out);
 
   // The fields of Figures 14 and 15 and of the goalie, for tests and pictures.
   PotentialField PositioningField(const WorldModel& world, Role role, const Eigen::Vector2d& p_W_ball) const;
@@ -199,8 +195,6 @@ class Behaviours {
   void KeepIn(const WorldModel& world, bool field_player, motion::MotionRequest* out) const;
   /// Whether a robot vision sees stands in the way of a kick from ball_R in `direction` (R).
   bool RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction) const;
-  /// Whether a robot vision sees stands near the ball at ball_R (contest_distance).
-  bool BallContested(const WorldModel& world, const Eigen::Vector2d& ball_R) const;
   void FieldSearchBall(const WorldModel& world, motion::MotionRequest* out);
   void RunBehaviour(const BehaviourCommand& command, const WorldModel& world, Role role, const TeamFrame& frame,
                     motion::MotionRequest* out);

@@ -172,7 +172,6 @@ void FieldPlayer::Update(const WorldModel& world, Output* out) {
       c.has_target = true;
       c.p_W_target = ball.p_W_ball;
       c.p_W_kick_target = p_W_opponent_goal_;  // "always aimed at the opposite goal"
-      c.through_press = params_.through_press;
       break;
     case FieldPlayerState::kLookingToObjective:
       c.behaviour = HighLevelBehaviour::kLookKickTarget;
@@ -195,7 +194,6 @@ void ReadParams(ParamReader& reader, FieldPlayer::Params* params) {
   ReadInRange(reader, "press_distance", 0.0, 10.0, "m", &params->press_distance);
   ReadInRange(reader, "press_distance_ahead", 0.0, 10.0, "m", &params->press_distance_ahead);
   reader.Read("press_defender", &params->press_defender);
-  reader.Read("through_press", &params->through_press);
   ReadInRange(reader, "angle_weight", 0.0, 5.0, "m/rad", &params->angle_weight);
   ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);
   ReadInRange(reader, "still_near_time", 0.0, 30.0, "s", &params->still_near_time);

@@ -55,7 +55,6 @@ class FieldPlayer {
     double press_distance = 1.0;  ///< [m] ... the others only this near it
     double press_distance_ahead = 0.0;  ///< [m] ... or this near in the opponent half (not the defender)
     bool press_defender = false;  ///< the defender presses too (else it keeps its line)
-    bool through_press = false;   ///< at a press, push the ball through or kick at once (Behaviours contest_*)
     double angle_weight =
         0.20;  ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)
     double look_time = 2.0;  ///< [s] looking to objective before searching ("about two seconds")

@@ -64,12 +64,9 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   robot_path_width: 0.18    # m: ... and this near it closes that kick: another one is lined up
   align_gain: 2.5           # 1/s
   align_max_speed: 0.12     # m/s
-  push_cone: 0.6            # rad: pushing goes on while the robot is this well behind the ball (robot-ball against ball-target) ...
-  push_width: 0.08          # m: ... with the ball this near the middle of its chest
+  push_cone: 0.35           # rad: pushing goes on while the robot faces the ball's way to the target this well ...
+  push_width: 0.05          # m: ... with the ball this near the middle of its chest
   align_timeout: 5.0        # s lining up without kicking: push the ball on instead
-  contest_distance: 0.4     # m: a robot vision saw (robot_sight_age) this near the ball contests it: ...
-  contest_cone: 0.6         # rad: ... then, this well behind the ball, push it on through the press (0: never) ...
-  contest_tolerance: 0.02   # m: ... or lining up, kick at once (no stop, no aim) with the ball this near the kick's point
   push_time: 4.0            # s of pushing at most, then line up again
   push_speed: 0.25          # m/s
   vision_ball_age: 0.4      # s: an own sighting older than this is not lined up on (nor followed by the head)

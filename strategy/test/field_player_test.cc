@@ -274,19 +274,6 @@ TEST_F(FieldPlayerTest, GoingToBallStaysWhileItCanGo) {
       last_.command.p_W_kick_target.isApprox(Eigen::Vector2d(2.7, 0)));  // the opposite goal
 }
 
-// through_press: the command tells Go to Ball and Kick to play a press through.
-TEST_F(FieldPlayerTest, GoingToBallPlaysThroughAPressOnlyWhenTold) {
-  Reach(S::kGoingToBall);
-  EXPECT_FALSE(last_.command.through_press);
-  FieldPlayer::Params params;
-  params.through_press = true;
-  FieldPlayer p(params, TestField());
-  FieldPlayer::Output out;
-  p.Update(Sees(), &out);
-  ASSERT_EQ(out.state, S::kGoingToBall);
-  EXPECT_TRUE(out.command.through_press);
-}
-
 TEST_F(FieldPlayerTest, GoingToBallLooksToTheObjectiveWhenItKicked) {
   Reach(S::kGoingToBall);
   WorldModel w = Sees();
