@@ -313,13 +313,14 @@ void Behaviours::LocalizationHelp(const WorldModel& world, const TeamFrame& fram
   }
 }
 
-bool Behaviours::RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction) const {
+bool Behaviours::RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction,
+                                 double length) const {
   const Eigen::Vector2d way(std::cos(direction), std::sin(direction));
   for (const RobotSighting& r : world.robots) {
     if (r.age > params_.robot_sight_age) break;  // newest first
     const Eigen::Vector2d d = r.p_R - ball_R;
     const double along = d.dot(way), across = std::abs(way.x() * d.y() - way.y() * d.x());
-    if (along > 0 && along < params_.robot_path_length && across < params_.robot_path_width) return true;
+    if (along > 0 && along < length && across < params_.robot_path_width) return true;
   }
   return false;
 }
@@ -438,11 +439,35 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   const Eigen::Vector2d target_R = at_goal && world.opponent_goal_age < params_.goal_sight_age
                                        ? world.p_R_opponent_goal
                                        : ToR(world.x_W, p_W_target);
-  const double wanted = Heading(target_R - ball_R);  // the way the ball must go, in R
+  const double to_target_way = Heading(target_R - ball_R);  // the way the ball must go, in R
+  // A robot vision sees on that way (the other team comes to the ball from
+  // there): kick past it, detour_angle to the side that is free and nearer
+  // the robot's heading, and keep to that side for a while.
+  if (params_.detour_angle > 0 && RobotInKickPath(world, ball_R, to_target_way, params_.detour_length)) {
+    if (now >= detour_until_) {
+      // The side nearer the robot's heading (the forward kick's way, 0 in R) first.
+      const double nearer = std::abs(Wrap(to_target_way + params_.detour_angle)) <
+                                    std::abs(Wrap(to_target_way - params_.detour_angle))
+                                ? 1.0
+                                : -1.0;
+      detour_side_ = 0;
+      for (const double side : {nearer, -nearer}) {
+        if (!RobotInKickPath(world, ball_R, to_target_way + side * params_.detour_angle, params_.detour_length)) {
+          detour_side_ = side;
+          break;
+        }
+      }
+    }
+    if (detour_side_ != 0) detour_until_ = now + params_.detour_time;
+  }
+  const bool detouring = now < detour_until_;
+  const double wanted = detouring ? to_target_way + detour_side_ * params_.detour_angle : to_target_way;
   // Closed: after a blocked kick every kick but the side kicks (not into the
   // press again), and any kick a robot vision sees stands in the way of;
   // when robots stand in the way of every kick, that does not close any.
-  const auto robot_in_path = [&](const KickOption& k) { return RobotInKickPath(world, ball_R, k.direction); };
+  const auto robot_in_path = [&](const KickOption& k) {
+    return RobotInKickPath(world, ball_R, k.direction, params_.robot_path_length);
+  };
   const bool robots_everywhere = std::all_of(kicks_.begin(), kicks_.end(), robot_in_path);
   const auto closed = [&](const KickOption& k) {
     return (blocked && std::abs(k.direction) < params_.side_kick_angle) || (!robots_everywhere && robot_in_path(k));
@@ -477,8 +502,8 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   const bool far = to_target > params_.far_distance;
   const bool escaping = forward_closed && std::abs(kick_->direction) >= params_.side_kick_angle;
   const double tolerance =
-      escaping  ? std::numbers::pi / 2
-      : far     ? params_.far_heading_tolerance
+      escaping            ? std::numbers::pi / 2
+      : far || detouring  ? params_.far_heading_tolerance
       : at_goal ? std::max(params_.kick_heading_tolerance,
                            std::atan2(std::max(0.0, field_.goal_width / 2 - params_.goal_margin), to_target))
                 : params_.kick_heading_tolerance;
@@ -506,7 +531,7 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
     const bool checked = world.standing && now - stage_since_ >= params_.settle_time && world.ball_R_age < 0.1;
     if (checked && offset.norm() < params_.kick_position_tolerance) {
       kick_ball_R_ = ball_R;
-      if ((far || escaping) && aimed) {
+      if ((far || escaping || detouring) && aimed) {
         kick();
         return;
       }
@@ -678,6 +703,9 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "robot_sight_age", 0.0, 5.0, "s", &p->robot_sight_age);
   ReadInRange(kick, "robot_path_length", 0.0, 3.0, "m", &p->robot_path_length);
   ReadInRange(kick, "robot_path_width", 0.0, 1.0, "m", &p->robot_path_width);
+  ReadInRange(kick, "detour_length", 0.0, 5.0, "m", &p->detour_length);
+  ReadInRange(kick, "detour_angle", 0.0, 1.5, "rad", &p->detour_angle);
+  ReadInRange(kick, "detour_time", 0.0, 10.0, "s", &p->detour_time);
   ReadInRange(kick, "far_distance", 0.0, 20.0, "m", &p->far_distance);
   ReadInRange(kick, "far_heading_tolerance", 0.001, 1.5, "rad", &p->far_heading_tolerance);
   ReadInRange(kick, "goal_margin", 0.0, 1.0, "m", &p->goal_margin);

@@ -106,6 +106,9 @@ class Behaviours {
     double robot_sight_age = 0.5;     ///< [s] a robot vision saw this recently ...
     double robot_path_length = 0.45;  ///< [m] ... this far beyond the ball along a kick's way ...
     double robot_path_width = 0.18;   ///< [m] ... and this near that way closes the kick (another is lined up)
+    double detour_length = 1.0;       ///< [m] a robot seen this far along the ball's way to the target ...
+    double detour_angle = 0.0;        ///< [rad] ... turns the kick this far to the free side (0: never), ...
+    double detour_time = 1.5;         ///< [s] ... that side kept this long after the robot was last seen there
     double goal_margin = 0.15;      ///< [m] a kick at the goal may aim anywhere in its mouth but this near a post
     double align_gain = 2.5;        ///< [1/s] speed per metre of ball offset
     double align_max_speed = 0.12;  ///< [m/s]
@@ -194,7 +197,7 @@ class Behaviours {
   /// penalty area, lose that part (penalties cost 30 s: report §5, rules).
   void KeepIn(const WorldModel& world, bool field_player, motion::MotionRequest* out) const;
   /// Whether a robot vision sees stands in the way of a kick from ball_R in `direction` (R).
-  bool RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction) const;
+  bool RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction, double length) const;
   void FieldSearchBall(const WorldModel& world, motion::MotionRequest* out);
   void RunBehaviour(const BehaviourCommand& command, const WorldModel& world, Role role, const TeamFrame& frame,
                     motion::MotionRequest* out);
@@ -222,6 +225,8 @@ class Behaviours {
   bool checking_kick_ = false;  // the last kick's effect is still to be seen
   double kick_end_time_ = 0;
   double blocked_until_ = -1;
+  double detour_side_ = 0;  // +1 left of the target's way, -1 right, 0 no free side
+  double detour_until_ = -1;
   // Searching: 0 turning here, 1 walking to a, 2 turning at a, 3 walking to b, 4 turning at b (then 1).
   int search_phase_ = 0;
   double search_since_ = 0;
