@@ -196,6 +196,48 @@ TEST(BehavioursTest, ARobotSeenBeyondTheBallClosesTheKickIntoIt) {
   }
 }
 
+// A robot vision sees on the ball's way to the goal, farther than the kicks'
+// own check (robot_path_length): the kick goes detour_angle past it, to the
+// side no other robot stands on; with detour_angle 0 it goes at the goal.
+TEST(BehavioursTest, ARobotOnTheWayToTheGoalIsKickedPast) {
+  const FieldSpec field = Field();
+  const Eigen::Vector2d target(field.length / 2, 0);
+  const Eigen::Vector2d goal_back(field.length / 2 + field.goal_depth / 2, 0);  // kicks at the goal aim there
+  for (const double detour : {0.0, ShippedParams().detour_angle}) {
+    for (const double side : {1.0, -1.0}) {
+      Behaviours::Params params = ShippedParams();
+      params.detour_angle = detour;
+      Behaviours behaviours(params, field, Kicks());
+      KinematicRobot robot;
+      robot.ball = {0.5, 0.0};
+      robot.world.x_W = {0.0, side * 0.05, 0.0};
+      // One robot on the way to the goal 0.7 m beyond the ball, another on the way past it on `side`.
+      const Eigen::Vector2d p_W_other(1.2, 0.0), p_W_beside(1.1, side * 0.38);
+      MotionRequest r;
+      for (int i = 0; i < 30 * 125 && r.body != MotionRequest::Body::kKick; ++i) {
+        robot.See();
+        robot.world.robots.clear();
+        robot.world.robots.push_back({ToR(robot.world.x_W, p_W_other), 0.05});
+        robot.world.robots.push_back({ToR(robot.world.x_W, p_W_beside), 0.05});
+        behaviours.GoToBallAndKick(robot.world, target, true, &r);
+        robot.Move(r, 0.008);
+      }
+      const std::string what = "detour " + std::to_string(detour) + ", side " + std::to_string(side);
+      ASSERT_EQ(r.body, MotionRequest::Body::kKick) << what;
+      ASSERT_NE(behaviours.kick(), nullptr);
+      const double way = std::remainder(robot.world.x_W.z() + behaviours.kick()->direction, 2 * std::numbers::pi);
+      const Eigen::Vector2d to_goal = goal_back - robot.ball;
+      const double off = std::remainder(way - std::atan2(to_goal.y(), to_goal.x()), 2 * std::numbers::pi);
+      std::printf("%s: kicked %.2f rad off the goal's way after %.1f s\n", what.c_str(), off, robot.world.time);
+      if (detour == 0) {
+        EXPECT_LT(std::abs(off), 0.15) << what << ": at the goal";
+      } else {
+        EXPECT_NEAR(off, -side * detour, params.far_heading_tolerance) << what << ": past the robot, on the free side";
+      }
+    }
+  }
+}
+
 // Beside the ball (a quarter turn from behind it), facing it: the side kick
 // that sends it at the target is lined up there and then; with side_cone 0
 // the robot first walks round toward behind the ball, and kicks later.
