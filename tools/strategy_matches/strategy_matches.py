@@ -53,6 +53,10 @@ def play(binary, seed, out, half_length, lcm_port):
             "winner": result["winner"], "penalties": penalties, "wall_s": time.monotonic() - started}
 
 
+def _counted(n, one, many):
+    return f"{n} {one if n == 1 else many}"
+
+
 def table(rows, half_length):
     wins = sum(r["blue"] > r["red"] for r in rows)
     draws = sum(r["blue"] == r["red"] for r in rows)
@@ -65,7 +69,9 @@ def table(rows, half_length):
         result = "win" if r["blue"] > r["red"] else "draw" if r["blue"] == r["red"] else "loss"
         lines.append(f"| {r['seed']} | {r['blue']} | {r['red']} | {result} | "
                      f"{r['penalties']['blue']} / {r['penalties']['red']} |")
-    lines += ["", f"{wins} wins, {draws} draws, {losses} losses; goals {goals_for} : {goals_against} "
+    lines += ["", f"{_counted(wins, 'win', 'wins')}, {_counted(draws, 'draw', 'draws')}, "
+              f"{_counted(losses, 'loss', 'losses')}; "
+              f"goals {goals_for} : {goals_against} "
               f"(difference {goals_for - goals_against:+d}); "
               f"{sum(r['blue'] + r['red'] > 0 for r in rows)} of {len(rows)} matches with a goal."]
     return "\n".join(lines) + "\n"
