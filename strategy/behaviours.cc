@@ -502,11 +502,11 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   const bool far = to_target > params_.far_distance;
   const bool escaping = forward_closed && std::abs(kick_->direction) >= params_.side_kick_angle;
   const double tolerance =
-      escaping            ? std::numbers::pi / 2
-      : far || detouring  ? params_.far_heading_tolerance
-      : at_goal ? std::max(params_.kick_heading_tolerance,
-                           std::atan2(std::max(0.0, field_.goal_width / 2 - params_.goal_margin), to_target))
-                : params_.kick_heading_tolerance;
+      escaping             ? std::numbers::pi / 2
+      : far || detouring   ? params_.far_heading_tolerance
+      : at_goal            ? std::max(params_.kick_heading_tolerance,
+                                      std::atan2(std::max(0.0, field_.goal_width / 2 - params_.goal_margin), to_target))
+                           : params_.kick_heading_tolerance;
   const bool aimed = std::abs(heading_error) < tolerance;
   if (stage_ == Stage::kAim) {
     // Standing, the ball checked: a last look at the target (vision's goal

@@ -196,7 +196,8 @@ class Behaviours {
   /// Walks that would leave the field, or take a field player into its own
   /// penalty area, lose that part (penalties cost 30 s: report §5, rules).
   void KeepIn(const WorldModel& world, bool field_player, motion::MotionRequest* out) const;
-  /// Whether a robot vision sees stands in the way of a kick from ball_R in `direction` (R).
+  /// Whether a robot vision sees stands in the way of a kick from ball_R in `direction` (R),
+  /// within `length` beyond the ball.
   bool RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction, double length) const;
   void FieldSearchBall(const WorldModel& world, motion::MotionRequest* out);
   void RunBehaviour(const BehaviourCommand& command, const WorldModel& world, Role role, const TeamFrame& frame,
