@@ -325,6 +325,29 @@ bool Behaviours::RobotInKickPath(const WorldModel& world, const Eigen::Vector2d&
   return false;
 }
 
+double Behaviours::DetourSide(const WorldModel& world, const Eigen::Vector2d& ball_R, double way) {
+  // A robot vision sees on the ball's way (the other team comes to the ball
+  // from there): kick past it, to the side that is free and nearer the
+  // robot's heading, and keep to that side for a while.
+  const double now = world.time;
+  if (params_.detour_angle > 0 && RobotInKickPath(world, ball_R, way, params_.detour_length)) {
+    if (now >= detour_until_) {
+      // The side nearer the robot's heading (the forward kick's way, 0 in R) first.
+      const double a = params_.detour_angle;
+      const double nearer = std::abs(Wrap(way + a)) < std::abs(Wrap(way - a)) ? 1.0 : -1.0;
+      detour_side_ = 0;
+      for (const double side : {nearer, -nearer}) {
+        if (!RobotInKickPath(world, ball_R, way + side * a, params_.detour_length)) {
+          detour_side_ = side;
+          break;
+        }
+      }
+    }
+    if (detour_side_ != 0) detour_until_ = now + params_.detour_time;
+  }
+  return now < detour_until_ ? detour_side_ : 0.0;
+}
+
 void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_kick_target, bool avoid_area,
                                  MotionRequest* out) {
   const double now = world.time;
@@ -440,28 +463,9 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
                                        ? world.p_R_opponent_goal
                                        : ToR(world.x_W, p_W_target);
   const double to_target_way = Heading(target_R - ball_R);  // the way the ball must go, in R
-  // A robot vision sees on that way (the other team comes to the ball from
-  // there): kick past it, detour_angle to the side that is free and nearer
-  // the robot's heading, and keep to that side for a while.
-  if (params_.detour_angle > 0 && RobotInKickPath(world, ball_R, to_target_way, params_.detour_length)) {
-    if (now >= detour_until_) {
-      // The side nearer the robot's heading (the forward kick's way, 0 in R) first.
-      const double nearer = std::abs(Wrap(to_target_way + params_.detour_angle)) <
-                                    std::abs(Wrap(to_target_way - params_.detour_angle))
-                                ? 1.0
-                                : -1.0;
-      detour_side_ = 0;
-      for (const double side : {nearer, -nearer}) {
-        if (!RobotInKickPath(world, ball_R, to_target_way + side * params_.detour_angle, params_.detour_length)) {
-          detour_side_ = side;
-          break;
-        }
-      }
-    }
-    if (detour_side_ != 0) detour_until_ = now + params_.detour_time;
-  }
-  const bool detouring = now < detour_until_;
-  const double wanted = detouring ? to_target_way + detour_side_ * params_.detour_angle : to_target_way;
+  const double detour_side = DetourSide(world, ball_R, to_target_way);
+  const bool detouring = detour_side != 0;
+  const double wanted = to_target_way + detour_side * params_.detour_angle;
   // Closed: after a blocked kick every kick but the side kicks (not into the
   // press again), and any kick a robot vision sees stands in the way of;
   // when robots stand in the way of every kick, that does not close any.

@@ -199,6 +199,9 @@ class Behaviours {
   /// Whether a robot vision sees stands in the way of a kick from ball_R in `direction` (R),
   /// within `length` beyond the ball.
   bool RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction, double length) const;
+  /// Going to the ball: +1 / -1 to kick detour_angle left / right of `way` (R)
+  /// past a robot vision sees on it, 0 to kick along it.
+  double DetourSide(const WorldModel& world, const Eigen::Vector2d& ball_R, double way);
   void FieldSearchBall(const WorldModel& world, motion::MotionRequest* out);
   void RunBehaviour(const BehaviourCommand& command, const WorldModel& world, Role role, const TeamFrame& frame,
                     motion::MotionRequest* out);
