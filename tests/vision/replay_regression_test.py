@@ -3,13 +3,16 @@ holds the first six camera frames of blue1 in a 1 v 1 match (uchile-match --robo
 --scenario quick --seed 5 --log-camera; channels blue1/tick, blue1/camera, blue1/odometry
 and clock only). Replayed through the perceptual process (--replay), its percepts and its
 localization estimates (vision's objects, lines and odometry through localization/) must
-equal tests/data/vision_replay_expected.lcm message for message.
+equal tests/data/vision_replay_expected.lcm message for message (the estimates to 1e-9
+relative: another CPU's libm differs in the last bits).
 
 When a change to vision is meant to change the percepts, regenerate the expectation
 (from the repository root, after a build) and commit it with the change:
   UCHILE_BIN=build/default/bin python3 tests/vision/replay_regression_test.py --regenerate
 `--record MATCH_LOG` also rebuilds the input log from a match log recorded as above."""
+import math
 import os
+import struct
 import sys
 import tempfile
 
@@ -73,12 +76,30 @@ def _replayed_once():
     return _replayed["out"]
 
 
-def _expect_equal(channel, what):
+# localization_t after its 8-byte fingerprint: utime, x, y, theta, pose_covariance[9],
+# pose_dispersion, ball x, y, vx, vy, ball_covariance[4], ball_last_seen_utime.
+LOCALIZATION = struct.Struct(">q21dq")
+# The same build gives the same bytes (integration.determinism); another CPU's
+# libm (glibc picks its exp/sin/cos variant by CPU) may differ in the last bits
+# (8e-12 relative seen between two machines): estimates match to this.
+RELATIVE = 1e-9
+
+
+def _same_localization(a, b):
+    if a[:8] != b[:8] or len(a) != len(b):
+        return False
+    got, expected = LOCALIZATION.unpack_from(a, 8), LOCALIZATION.unpack_from(b, 8)
+    ints = (0, len(got) - 1)
+    return all(g == e if i in ints else math.isclose(g, e, rel_tol=RELATIVE, abs_tol=1e-12)
+               for i, (g, e) in enumerate(zip(got, expected)))
+
+
+def _expect_equal(channel, what, same=bytes.__eq__):
     got, expected = _outputs(_replayed_once(), channel), _outputs(EXPECTED, channel)
     check(len(expected) == FRAMES, f"{EXPECTED}: {len(expected)} {what} for {FRAMES} frames")
     check(len(got) == FRAMES, f"{len(got)} {what} for {FRAMES} frames")
     for i, ((_, a), (_, b)) in enumerate(zip(got, expected)):
-        check(a == b, f"{what} of frame {i} differ from {EXPECTED} (regenerate if meant: see the docstring)")
+        check(same(a, b), f"{what} of frame {i} differ from {EXPECTED} (regenerate if meant: see the docstring)")
     return expected
 
 
@@ -89,7 +110,7 @@ def replayed_percepts_equal_the_stored_expectation():
 
 
 def replayed_localization_equals_the_stored_expectation():
-    _expect_equal("blue1/localization", "localization estimates")
+    _expect_equal("blue1/localization", "localization estimates", _same_localization)
 
 
 if __name__ == "__main__":
