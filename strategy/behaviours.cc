@@ -313,6 +313,28 @@ void Behaviours::LocalizationHelp(const WorldModel& world, const TeamFrame& fram
   }
 }
 
+Eigen::Vector2d Behaviours::GoalAim(const Eigen::Vector2d& ball, const Eigen::Vector2d& mouth,
+                                    const Eigen::Vector2d& into) const {
+  // A kick at the opponent goal aims at its back, not at its mouth, and the
+  // nearer the ball is to the goal line, the more at the back straight behind
+  // the ball: a ball at the line is played into the goal, not across the
+  // mouth toward its middle.
+  const Eigen::Vector2d along(-into.y(), into.x());
+  const double out = (mouth - ball).dot(into);  // [m] the ball before the goal line
+  const double straight = std::clamp(1.0 - out / params_.goal_straight_distance, 0.0, 1.0);
+  const double reach = std::max(0.0, field_.goal_width / 2 - params_.goal_margin);
+  const double lateral = straight * std::clamp((ball - mouth).dot(along), -reach, reach);
+  return mouth + field_.goal_depth / 2 * into + lateral * along;
+}
+
+bool Behaviours::RobotNear(const WorldModel& world, const Eigen::Vector2d& ball_R, double distance) const {
+  for (const RobotSighting& r : world.robots) {
+    if (r.age > params_.robot_sight_age) break;  // newest first
+    if ((r.p_R - ball_R).norm() < distance) return true;
+  }
+  return false;
+}
+
 bool Behaviours::RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction,
                                  double length) const {
   const Eigen::Vector2d way(std::cos(direction), std::sin(direction));
@@ -351,11 +373,7 @@ double Behaviours::DetourSide(const WorldModel& world, const Eigen::Vector2d& ba
 void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_kick_target, bool avoid_area,
                                  MotionRequest* out) {
   const double now = world.time;
-  // A kick at the opponent goal aims at its back, not at its mouth: a ball on
-  // the goal line is then still played into the goal, not along the line.
   const bool at_goal = (p_W_kick_target - Eigen::Vector2d(field_.length / 2, 0)).norm() < 1e-6;
-  const Eigen::Vector2d p_W_target =
-      at_goal ? Eigen::Vector2d(field_.length / 2 + field_.goal_depth / 2, 0) : p_W_kick_target;
   // Vision's ball, carried by odometry, stays better than the pose's for a
   // while (the heading is the least sure part of the pose near the ball);
   // only a fresh sighting is lined up on.
@@ -363,6 +381,8 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   const bool recent = world.ball_R_age < params_.ball_memory;
   const Eigen::Vector2d ball_R = recent ? world.p_R_ball : ToR(world.x_W, world.p_W_ball);
   const Eigen::Vector2d ball_W = recent ? ToW(world.x_W, world.p_R_ball) : world.p_W_ball;
+  const Eigen::Vector2d p_W_target =
+      at_goal ? GoalAim(ball_W, {field_.length / 2, 0}, {1, 0}) : p_W_kick_target;
   const Eigen::Vector2d u = Unit(p_W_target - ball_W, {1, 0});
   const double distance = ball_R.norm();
   const Eigen::Vector2d robot_to_ball = ball_W - world.x_W.head<2>();
@@ -379,6 +399,10 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   auto kick = [&] {
     enter(Stage::kKick);
     kick_ball_W_ = ball_W;
+    // Armed now: the field player's "ball kicked" may end this behaviour
+    // before the kick's stage does.
+    checking_kick_ = true;
+    kick_end_time_ = now;
     low_level::Kick(kick_->direction, out);
     activity_ = Activity::kKicking;
   };
@@ -386,17 +410,22 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   // A kick that left the ball where it was hit a robot on the far side: the
   // next kicks go sideways, out of the press (vision does not see every robot).
   // Judged blocked_check_time after the kick, or before it is lined up again.
-  if (checking_kick_ && fresh && (now - kick_end_time_ > params_.blocked_check_time || stage_ != Stage::kApproach)) {
+  // With no robot seen near the ball the kick missed it (its lunge slipped):
+  // the ball is walked on instead for as long.
+  if (checking_kick_ && fresh && stage_ != Stage::kKick &&
+      (now - kick_end_time_ > params_.blocked_check_time || stage_ != Stage::kApproach)) {
     checking_kick_ = false;
-    if ((ball_W - kick_ball_W_).norm() < params_.blocked_distance) blocked_until_ = now + params_.blocked_time;
+    if ((ball_W - kick_ball_W_).norm() < params_.blocked_distance) {
+      (RobotNear(world, ball_R, params_.miss_distance) ? blocked_until_ : missed_until_) = now + params_.blocked_time;
+    }
   }
   const bool blocked = now < blocked_until_;
+  if (now < missed_until_ && pushable && stage_ != Stage::kKick && stage_ != Stage::kPush) enter(Stage::kPush);
 
   switch (stage_) {
     case Stage::kKick:
       saw_kicking_ = saw_kicking_ || world.kicking;
       if (world.kicked || (saw_kicking_ && !world.kicking) || now - stage_since_ > 3.0) {
-        checking_kick_ = true;
         kick_end_time_ = now;
         enter(Stage::kApproach);
       }
@@ -459,9 +488,12 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   // the kick that needs the least turn, its ball point onto vision's ball.
   // At the opponent goal, aim where vision sees it, when it does: near the
   // goal the pose's heading is the least sure of all (goals give azimuths only).
-  const Eigen::Vector2d target_R = at_goal && world.opponent_goal_age < params_.goal_sight_age
-                                       ? world.p_R_opponent_goal
-                                       : ToR(world.x_W, p_W_target);
+  // (The goal's axis in R comes from the pose's heading: over the goal's
+  // depth its error hardly moves the aim.)
+  const Eigen::Vector2d target_R =
+      at_goal && world.opponent_goal_age < params_.goal_sight_age
+          ? GoalAim(ball_R, world.p_R_opponent_goal, Rotation(-world.x_W.z()) * Eigen::Vector2d(1, 0))
+          : ToR(world.x_W, p_W_target);
   const double to_target_way = Heading(target_R - ball_R);  // the way the ball must go, in R
   const double detour_side = DetourSide(world, ball_R, to_target_way);
   const bool detouring = detour_side != 0;
@@ -602,6 +634,7 @@ void Behaviours::Run(const BehaviourCommand& command, const WorldModel& world, R
   if (!started_ || command.behaviour != running_) {
     Reset();
     running_ = command.behaviour;
+    behaviour_since_ = world.time;
     started_ = command.behaviour != HighLevelBehaviour::kFieldSearchBall;  // the search starts itself
   }
   out->dribble = false;
@@ -620,9 +653,16 @@ void Behaviours::RunBehaviour(const BehaviourCommand& command, const WorldModel&
       GoToBallAndKick(world, command.p_W_kick_target, role != Role::kGoalie, out);
       return;  // no localization help while attempting a kick (§5.1.2)
     case HighLevelBehaviour::kLookKickTarget: {
+      // The target, until vision sees the ball on its way there, or for
+      // look_target_time; then where vision last saw the ball (a kick that
+      // missed left it at the feet, below the view: "ball still near").
       low_level::StandStill(out);
-      const Eigen::Vector2d p_R = ToR(world.x_W, command.p_W_target);
-      low_level::LookAt({p_R.x(), p_R.y(), 0.0}, out);
+      if (world.ball_R_age < params_.vision_ball_age || world.time - behaviour_since_ > params_.look_target_time) {
+        low_level::LookAt({world.p_R_ball.x(), world.p_R_ball.y(), field_.ball_radius}, out, params_.tracking_head_speed);
+      } else {
+        const Eigen::Vector2d p_R = ToR(world.x_W, command.p_W_target);
+        low_level::LookAt({p_R.x(), p_R.y(), 0.0}, out);
+      }
       activity_ = Activity::kStanding;
       break;
     }
@@ -700,8 +740,10 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "heading_tolerance", 0.001, 1.0, "rad", &p->kick_heading_tolerance);
   ReadInRange(kick, "settle_time", 0.0, 5.0, "s", &p->settle_time);
   ReadInRange(kick, "aim_time", 0.0, 5.0, "s", &p->aim_time);
+  ReadInRange(kick, "look_target_time", 0.0, 10.0, "s", &p->look_target_time);
   ReadInRange(kick, "blocked_check_time", 0.0, 5.0, "s", &p->blocked_check_time);
   ReadInRange(kick, "blocked_distance", 0.0, 2.0, "m", &p->blocked_distance);
+  ReadInRange(kick, "miss_distance", 0.0, 5.0, "m", &p->miss_distance);
   ReadInRange(kick, "blocked_time", 0.0, 60.0, "s", &p->blocked_time);
   ReadInRange(kick, "side_kick_angle", 0.0, 3.2, "rad", &p->side_kick_angle);
   ReadInRange(kick, "robot_sight_age", 0.0, 5.0, "s", &p->robot_sight_age);
@@ -713,6 +755,7 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "far_distance", 0.0, 20.0, "m", &p->far_distance);
   ReadInRange(kick, "far_heading_tolerance", 0.001, 1.5, "rad", &p->far_heading_tolerance);
   ReadInRange(kick, "goal_margin", 0.0, 1.0, "m", &p->goal_margin);
+  ReadInRange(kick, "goal_straight_distance", 0.05, 5.0, "m", &p->goal_straight_distance);
   ReadInRange(kick, "align_gain", 0.0, 20.0, "1/s", &p->align_gain);
   ReadInRange(kick, "align_max_speed", 0.0, 1.0, "m/s", &p->align_max_speed);
   ReadInRange(kick, "align_timeout", 0.0, 60.0, "s", &p->align_timeout);

@@ -97,10 +97,12 @@ class Behaviours {
     double kick_heading_tolerance = 0.12;    ///< [rad]
     double settle_time = 0.3;       ///< [s] standing before the last check (vision catches up)
     double aim_time = 0.6;          ///< [s] then looking at the target before kicking
+    double look_target_time = 0.5;  ///< [s] after a kick the target is looked at this long unless the ball is seen
     double far_distance = 3.0;      ///< [m] a kick target farther away is kicked at without aiming ...
     double far_heading_tolerance = 0.35;  ///< [rad] ... within this (forward is what counts there)
     double blocked_check_time = 0.5;  ///< [s] after a kick, where vision sees the ball then tells ...
     double blocked_distance = 0.3;    ///< [m] ... a kick that moved it less than this was blocked: ...
+    double miss_distance = 0.6;       ///< [m] ... unless no robot was seen this near the ball: it missed, and is pushed on
     double blocked_time = 4.0;        ///< [s] ... for this long only kicks this far off the robot's
     double side_kick_angle = 1.0;     ///< [rad] ... heading (side kicks) are lined up, at any forward way
     double robot_sight_age = 0.5;     ///< [s] a robot vision saw this recently ...
@@ -110,6 +112,7 @@ class Behaviours {
     double detour_angle = 0.0;        ///< [rad] ... turns the kick this far to the free side (0: never), ...
     double detour_time = 1.5;         ///< [s] ... that side kept this long after the robot was last seen there
     double goal_margin = 0.15;      ///< [m] a kick at the goal may aim anywhere in its mouth but this near a post
+    double goal_straight_distance = 1.0;  ///< [m] nearer the goal line a kick at the goal aims more straight in
     double align_gain = 2.5;        ///< [1/s] speed per metre of ball offset
     double align_max_speed = 0.12;  ///< [m/s]
     double push_cone = 0.35;        ///< [rad] pushing: the robot faces the ball's way to the target this well
@@ -196,6 +199,12 @@ class Behaviours {
   /// Walks that would leave the field, or take a field player into its own
   /// penalty area, lose that part (penalties cost 30 s: report §5, rules).
   void KeepIn(const WorldModel& world, bool field_player, motion::MotionRequest* out) const;
+  /// Where a kick at the opponent goal aims: on its back, behind the ball the
+  /// more the nearer the ball is to the goal line. `mouth` is the mouth's
+  /// centre and `into` the unit way into the goal, in the frame of `ball`.
+  Eigen::Vector2d GoalAim(const Eigen::Vector2d& ball, const Eigen::Vector2d& mouth, const Eigen::Vector2d& into) const;
+  /// Whether vision saw a robot within `distance` of ball_R lately.
+  bool RobotNear(const WorldModel& world, const Eigen::Vector2d& ball_R, double distance) const;
   /// Whether a robot vision sees stands in the way of a kick from ball_R in `direction` (R),
   /// within `length` beyond the ball.
   bool RobotInKickPath(const WorldModel& world, const Eigen::Vector2d& ball_R, double direction, double length) const;
@@ -229,12 +238,14 @@ class Behaviours {
   bool checking_kick_ = false;  // the last kick's effect is still to be seen
   double kick_end_time_ = 0;
   double blocked_until_ = -1;
+  double missed_until_ = -1;
   double detour_side_ = 0;  // +1 left of the target's way, -1 right, 0 no free side
   double detour_until_ = -1;
   // Searching: 0 turning here, 1 walking to a, 2 turning at a, 3 walking to b, 4 turning at b (then 1).
   int search_phase_ = 0;
   double search_since_ = 0;
   bool started_ = false;
+  double behaviour_since_ = 0;  // [s] when running_ began
 };
 
 void ReadParams(ParamReader& reader, Behaviours::Params* params);

@@ -64,6 +64,26 @@ TEST(BehavioursTest, ShippedParametersRead) {
   EXPECT_DOUBLE_EQ(p.search_point_b.x(), 0.9);
 }
 
+// A ball at the goal line, in the mouth beside its middle, is kicked straight
+// into the goal (at the back behind it), not across the mouth toward the middle.
+TEST(BehavioursTest, ABallAtTheGoalLineIsKickedStraightIn) {
+  const FieldSpec field = Field();
+  const Eigen::Vector2d target(field.length / 2, 0);
+  Behaviours behaviours(ShippedParams(), field, Kicks());
+  KinematicRobot robot;
+  robot.ball = {field.length / 2 - 0.03, 0.25};
+  robot.world.x_W = {field.length / 2 - 0.8, 0.25, 0.0};
+  MotionRequest r;
+  for (int i = 0; i < 30 * 125 && r.body != MotionRequest::Body::kKick; ++i) {
+    robot.See();
+    behaviours.GoToBallAndKick(robot.world, target, true, &r);
+    robot.Move(r, 0.008);
+  }
+  ASSERT_EQ(r.body, MotionRequest::Body::kKick) << "ended at " << robot.world.x_W.transpose();
+  const double way = robot.world.x_W.z() + behaviours.kick()->direction;
+  EXPECT_LT(std::abs(way), 0.2) << "toward the mouth's middle it would be 1.0 rad";
+}
+
 // From anywhere around the ball the approach ends with the kick lined up and
 // asked for, aimed at the target, never having walked through the ball.
 TEST(BehavioursTest, GoToBallAndKickReachesAKickFromEverySide) {
@@ -101,9 +121,14 @@ TEST(BehavioursTest, GoToBallAndKickReachesAKickFromEverySide) {
       const double target_heading = std::atan2(to_target.y(), to_target.x());
       ASSERT_EQ(r.body, MotionRequest::Body::kKick) << where;
       const double way = robot.world.x_W.z() + behaviours.kick()->direction;
-      // Far from the target the kick only has to go forward (far_heading_tolerance).
-      const double tolerance = to_target.norm() > params.far_distance ? params.far_heading_tolerance : 0.15;
-      EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), tolerance) << where;
+      if (to_target.norm() > params.far_distance) {  // far from the target the kick only has to go forward
+        EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), params.far_heading_tolerance)
+            << where;
+      } else {  // nearer, into the mouth (the aim's error, 0.12 rad, kept off the posts)
+        ASSERT_GT(std::cos(way), 0.1) << where;
+        const double y_at_line = ball.y() + (target.x() - ball.x()) * std::tan(way);
+        EXPECT_LT(std::abs(y_at_line), field.goal_width / 2 - 0.05) << where << ": crosses the goal line at " << y_at_line;
+      }
       EXPECT_LT((robot.world.p_R_ball - behaviours.kick()->ball_R).norm(), params.kick_position_tolerance) << where;
     }
   }
@@ -141,29 +166,46 @@ TEST(BehavioursTest, OnlyKicksNearTheTargetAreAimed) {
 TEST(BehavioursTest, AfterABlockedKickOnlySideKicksAreLinedUp) {
   const FieldSpec field = Field();
   const Behaviours::Params params = ShippedParams();
-  Behaviours behaviours(params, field, Kicks());
-  KinematicRobot robot;
-  robot.ball = {0.5, 0.0};
-  robot.world.x_W = {0.0, 0.0, 0.0};
   const Eigen::Vector2d target(field.length / 2, 0);
-  std::vector<double> kicks;  // directions of the kicks asked for
-  MotionRequest r;
-  int kicking_frames = 0;  // a kick plays 0.8 s, then the robot stands again
-  for (int i = 0; i < 40 * 125 && kicks.size() < 2; ++i) {
-    robot.See();
-    robot.world.kicking = kicking_frames > 0;
-    const bool was_kick = r.body == MotionRequest::Body::kKick;
-    behaviours.GoToBallAndKick(robot.world, target, true, &r);
-    if (r.body == MotionRequest::Body::kKick && !was_kick) {
-      kicks.push_back(behaviours.kick()->direction);
-      kicking_frames = 100;
+  // The kinematic ball never moves: every kick is blocked, by a robot vision
+  // sees beside the ball (not in the kick's way), or missed, with nobody near.
+  for (const bool robot_near : {true, false}) {
+    Behaviours behaviours(params, field, Kicks());
+    KinematicRobot robot;
+    robot.ball = {0.5, 0.0};
+    robot.world.x_W = {0.0, 0.0, 0.0};
+    const Eigen::Vector2d p_W_other(0.6, 0.35);
+    std::vector<double> kicks;  // directions of the kicks asked for
+    MotionRequest r;
+    int kicking_frames = 0;  // a kick plays 0.8 s, then the robot stands again
+    bool pushed = false;
+    for (int i = 0; i < 40 * 125 && kicks.size() < 2; ++i) {
+      robot.See();
+      robot.world.robots.clear();
+      if (robot_near) robot.world.robots.push_back({ToR(robot.world.x_W, p_W_other), 0.0});
+      robot.world.kicking = kicking_frames > 0;
+      const bool was_kick = r.body == MotionRequest::Body::kKick;
+      behaviours.GoToBallAndKick(robot.world, target, true, &r);
+      if (r.body == MotionRequest::Body::kKick && !was_kick) {
+        kicks.push_back(behaviours.kick()->direction);
+        kicking_frames = 100;
+      }
+      pushed = pushed || behaviours.activity() == Behaviours::Activity::kPushing;
+      if (kicking_frames > 0) --kicking_frames;
+      robot.Move(r, 0.008);
+      if (!robot_near && pushed) break;
     }
-    if (kicking_frames > 0) --kicking_frames;
-    robot.Move(r, 0.008);
+    ASSERT_GE(kicks.size(), 1u);
+    EXPECT_LT(std::abs(kicks[0]), params.side_kick_angle) << "the first kick goes at the goal";
+    if (robot_near) {
+      ASSERT_EQ(kicks.size(), 2u);
+      EXPECT_GE(std::abs(kicks[1]), params.side_kick_angle) << "after it was blocked, a side kick";
+      EXPECT_FALSE(pushed);
+    } else {
+      EXPECT_TRUE(pushed) << "after a miss the ball is pushed on";
+      EXPECT_EQ(kicks.size(), 1u);
+    }
   }
-  ASSERT_EQ(kicks.size(), 2u);
-  EXPECT_LT(std::abs(kicks[0]), params.side_kick_angle) << "the first kick goes at the goal";
-  EXPECT_GE(std::abs(kicks[1]), params.side_kick_angle) << "after it was blocked, a side kick";
 }
 
 // A robot vision sees just beyond the ball closes the kick that would hit
