@@ -112,7 +112,7 @@ class Behaviours {
     double detour_angle = 0.0;        ///< [rad] ... turns the kick this far to the free side (0: never), ...
     double detour_time = 1.5;         ///< [s] ... that side kept this long after the robot was last seen there
     double goal_margin = 0.15;      ///< [m] a kick at the goal may aim anywhere in its mouth but this near a post
-    double goal_straight_distance = 1.0;  ///< [m] nearer the goal line a kick at the goal aims more straight in
+    double goal_straight_distance = 0.05;  ///< [m] this near the goal line a kick at the goal aims more straight in
     double align_gain = 2.5;        ///< [1/s] speed per metre of ball offset
     double align_max_speed = 0.12;  ///< [m/s]
     double push_cone = 0.35;        ///< [rad] pushing: the robot faces the ball's way to the target this well

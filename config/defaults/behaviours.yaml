@@ -52,7 +52,7 @@ kick:                       # "Go to the Ball and Kick it to an Objective"
   settle_time: 0.3          # s standing still (stopping moves the robot), then ...
   position_tolerance: 0.030 # m: ... go on if the ball is still this near the kick's point
   goal_margin: 0.15         # m: at the goal the kick may aim anywhere in its mouth but this near a post
-  goal_straight_distance: 1.0  # m: nearer the goal line the kick aims at the back behind the ball, not the back's middle (straight in, not across the mouth)
+  goal_straight_distance: 0.05  # m: this near the goal line (and nearer) the kick aims at the back behind the ball, not the back's middle (straight in, not across the mouth)
   aim_time: 0.6             # s looking at the target (the opponent goal as vision sees it), then kick if aimed
   look_target_time: 0.5     # s after a kick looking at its target, unless vision sees the ball (then it, and after this where vision last saw it)
   far_distance: 3.0         # m: a target farther away is kicked at without aiming, ...

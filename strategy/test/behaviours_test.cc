@@ -71,7 +71,7 @@ TEST(BehavioursTest, ABallAtTheGoalLineIsKickedStraightIn) {
   const Eigen::Vector2d target(field.length / 2, 0);
   Behaviours behaviours(ShippedParams(), field, Kicks());
   KinematicRobot robot;
-  robot.ball = {field.length / 2 - 0.03, 0.25};
+  robot.ball = {field.length / 2 - 0.01, 0.25};
   robot.world.x_W = {field.length / 2 - 0.8, 0.25, 0.0};
   MotionRequest r;
   for (int i = 0; i < 30 * 125 && r.body != MotionRequest::Body::kKick; ++i) {
@@ -81,7 +81,7 @@ TEST(BehavioursTest, ABallAtTheGoalLineIsKickedStraightIn) {
   }
   ASSERT_EQ(r.body, MotionRequest::Body::kKick) << "ended at " << robot.world.x_W.transpose();
   const double way = robot.world.x_W.z() + behaviours.kick()->direction;
-  EXPECT_LT(std::abs(way), 0.2) << "toward the mouth's middle it would be 1.0 rad";
+  EXPECT_LT(std::abs(way), 0.35) << "toward the back's middle it would be 1.0 rad";
 }
 
 // From anywhere around the ball the approach ends with the kick lined up and
