@@ -755,7 +755,7 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(kick, "far_distance", 0.0, 20.0, "m", &p->far_distance);
   ReadInRange(kick, "far_heading_tolerance", 0.001, 1.5, "rad", &p->far_heading_tolerance);
   ReadInRange(kick, "goal_margin", 0.0, 1.0, "m", &p->goal_margin);
-  ReadInRange(kick, "goal_straight_distance", 0.05, 5.0, "m", &p->goal_straight_distance);
+  ReadInRange(kick, "goal_straight_distance", 0.01, 5.0, "m", &p->goal_straight_distance);
   ReadInRange(kick, "align_gain", 0.0, 20.0, "1/s", &p->align_gain);
   ReadInRange(kick, "align_max_speed", 0.0, 1.0, "m/s", &p->align_max_speed);
   ReadInRange(kick, "align_timeout", 0.0, 60.0, "s", &p->align_timeout);

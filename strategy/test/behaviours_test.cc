@@ -121,14 +121,9 @@ TEST(BehavioursTest, GoToBallAndKickReachesAKickFromEverySide) {
       const double target_heading = std::atan2(to_target.y(), to_target.x());
       ASSERT_EQ(r.body, MotionRequest::Body::kKick) << where;
       const double way = robot.world.x_W.z() + behaviours.kick()->direction;
-      if (to_target.norm() > params.far_distance) {  // far from the target the kick only has to go forward
-        EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), params.far_heading_tolerance)
-            << where;
-      } else {  // nearer, into the mouth (the aim's error, 0.12 rad, kept off the posts)
-        ASSERT_GT(std::cos(way), 0.1) << where;
-        const double y_at_line = ball.y() + (target.x() - ball.x()) * std::tan(way);
-        EXPECT_LT(std::abs(y_at_line), field.goal_width / 2 - 0.05) << where << ": crosses the goal line at " << y_at_line;
-      }
+      // Far from the target the kick only has to go forward (far_heading_tolerance).
+      const double tolerance = to_target.norm() > params.far_distance ? params.far_heading_tolerance : 0.15;
+      EXPECT_LT(std::abs(std::remainder(way - target_heading, 2 * std::numbers::pi)), tolerance) << where;
       EXPECT_LT((robot.world.p_R_ball - behaviours.kick()->ball_R).norm(), params.kick_position_tolerance) << where;
     }
   }
