@@ -13,6 +13,11 @@ function(uchile_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
+  # A sanitized Debug build (preset asan) runs Eigen-heavy tests 100-300 times
+  # slower than the optimized one (monte_carlo_lines_test: 0.85 s against 250 s).
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 5")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main uchile_warnings)
   target_compile_definitions(${name} PRIVATE
