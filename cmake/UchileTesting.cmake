@@ -14,7 +14,7 @@ function(uchile_add_test name)
     set(ARG_TIMEOUT 120)
   endif()
   # A sanitized Debug build (preset asan) runs Eigen-heavy tests 100-300 times
-  # slower than the optimized one (monte_carlo_lines_test: 0.85 s against 250 s).
+  # slower than the optimized one (one monte_carlo_lines_test test: 0.85 s against 175 s of CPU).
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
     math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 5")
   endif()
