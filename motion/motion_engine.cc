@@ -148,8 +148,11 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
       break;
     case Activity::kItinerary: {
       if (settle_frames_ > 0) {  // holding the stand before the kick that follows it
+        // The head too: the kicks are tuned from the stand's head. A head
+        // still tracking the ball (tilted down, panned) shifts the weight and
+        // brings the face down on the ball before the crouch is done.
         body_.Next(&frame, &delta);
-        for (std::size_t j = 3; j < kNumMotionJoints; ++j) q_[j] = frame[j];
+        q_ = frame;
         if (--settle_frames_ == 0) StartItinerary(std::exchange(then_, nullptr));
         break;
       }
@@ -209,7 +212,9 @@ bool MotionEngine::Update(const MotionRequest& request, const Inputs& in, Output
 
   // The head: its own controller, unless the itinerary drives it.
   const Itinerary* playing = activity_ == Activity::kItinerary ? player_.itinerary() : nullptr;
-  const bool itinerary_head = playing && (playing->drives[0] || playing->drives[1] || playing->drives[2]);
+  const bool holding_kick_stand = activity_ == Activity::kItinerary && settle_frames_ > 0;
+  const bool itinerary_head =
+      holding_kick_stand || (playing && (playing->drives[0] || playing->drives[1] || playing->drives[2]));
   const Gait& gait = walk_.gait();
   BodyPose body;
   body.height = -(gait.front.z + gait.rear.z) / 2 + kinematics_.leg(Leg::kFrontLeft).paw_radius;

@@ -131,6 +131,43 @@ TEST(MotionEngineTest, HeadLooksAtAPointAndMovesNoFasterThanAsked) {
   EXPECT_GT(e.out.position[Joint::kHeadPan], 0.3);  // to the left
 }
 
+// A kick starts from the stand, head included: while the engine holds the
+// stand before the kick, a head request looking at the ball beside the paws is
+// not followed (the kick is tuned from the stand's head; a head already tilted
+// down and panned brought the face onto the ball before the crouch, and the
+// kick missed).
+TEST(MotionEngineTest, TheHeadHoldsTheStandUntilTheKickStarts) {
+  Engine e;
+  for (int i = 0; i < 200; ++i) e.Frame({});
+  const Itinerary* stand = e.engine.library().Find("stand");
+  ASSERT_NE(stand, nullptr);
+  MotionRequest kick;
+  kick.body = MotionRequest::Body::kKick;
+  kick.head.kind = HeadRequest::Kind::kLookAt;
+  kick.head.target_R = Eigen::Vector3d(0.2, 0.05, 0.04);  // a ball at the feet, to the left
+  bool stood = false, kicked = false;
+  int held = 0;
+  for (int i = 0; i < 400 && !kicked; ++i) {
+    e.Frame(kick);
+    stood = stood || e.out.playing == stand;
+    kicked = e.out.playing && e.out.playing->kind == Itinerary::Kind::kKick;
+    if (stood && !kicked && !e.out.playing) {  // holding the stand, the kick next
+      ++held;
+      for (std::size_t j = 0; j < 3; ++j) {
+        EXPECT_NEAR(e.out.position.values[j], stand->keyframes.back().q[j], 1e-9) << "head joint " << j;
+      }
+    }
+  }
+  EXPECT_TRUE(stood);
+  EXPECT_TRUE(kicked);
+  EXPECT_GT(held, 10);  // kick_settle_time: about 31 frames
+  // Without a kick, after it, the same request turns the head to the left, toward the ball.
+  MotionRequest look;
+  look.head = kick.head;
+  for (int i = 0; i < 600; ++i) e.Frame(look);
+  EXPECT_GT(e.out.position[Joint::kHeadPan], 0.1);
+}
+
 TEST(MotionEngineTest, ScansStayWithinTheJointLimits) {
   Engine e;
   for (auto kind : {HeadRequest::Kind::kEllipse, HeadRequest::Kind::kModifiedEllipse}) {

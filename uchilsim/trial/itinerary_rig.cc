@@ -130,6 +130,12 @@ KickResult ItineraryRig::EngineKick(const motion::Itinerary& kick, double x, dou
   rig.setup().y = y;
   rig.setup().yaw = yaw;
   rig.Run(motion::MotionRequest{}, 1.0);  // standing in the walk's stand
+  if (setup_.walk_in_time > 0) {
+    motion::MotionRequest walk;
+    walk.body = motion::MotionRequest::Body::kWalk;
+    walk.walk = setup_.walk_in;
+    rig.Run(walk, setup_.walk_in_time);
+  }
   motion::MotionRequest request;
   request.body = motion::MotionRequest::Body::kItinerary;
   request.itinerary = &kick;  // a kick: the engine takes `stand`, settles, kicks

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "motion/itinerary.h"
+#include "motion/walk.h"
 #include "uchilsim/trial/trial.h"
 
 namespace uchile::sim {
@@ -41,6 +42,11 @@ struct RigSetup {
   /// the engine's and the crouch carries the body about 20 mm less far forward
   /// in the engine, so a kick tuned so misses there).
   bool from_walk_stand = true;
+  /// from_walk_stand only: walk `walk_in` for `walk_in_time` s after the stand
+  /// and before asking for the kick, as a robot that walked up to the ball
+  /// does (the engine then stops the walk, takes `stand`, settles and kicks).
+  motion::WalkCommand walk_in;
+  double walk_in_time = 0;  ///< [s]
   /// The physics instead of config/<...>/physics.yaml, and the robot's mass
   /// scale (TrialSetup): the learning interface's adapted simulator.
   std::optional<PhysicsParams> physics;

@@ -37,7 +37,8 @@ void Summary(const char* what, std::vector<double> values) {
 
 constexpr const char* kUsage =
     "usage: itinerary-tuner [--root DIR] [--model ERS-7] [--seeds N] [--stand FILE] [--trace]\n"
-    "                       [--grab-x M] [--spawned] [--settle N] [--grid MM] FILE...\n"
+    "                       [--grab-x M] [--spawned] [--settle N] [--grid MM]\n"
+    "                       [--walk-in F,L,T,S] FILE...\n"
     "Plays itinerary files (config/motions/<model>/*.yaml) in UCHILSIM's physics through the\n"
     "motion engine's path and prints what they did: a kick's ball distance and direction, a\n"
     "get-up's time to stand, where a grab holds the ball.\n"
@@ -48,6 +49,8 @@ constexpr const char* kUsage =
     "                nine runs per seed\n"
     "  --stand FILE  the stand itinerary (default config/motions/<model>/stand.yaml)\n"
     "  --spawned     start kicks in the stand posture, not from the walk's stand\n"
+    "  --walk-in F,L,T,S  kicks: walk forward F, left L [m/s] and turn T [rad/s] for S s\n"
+    "                before asking for the kick, as a robot walking up to the ball\n"
     "  --settle N    frames of settling before the itinerary\n"
     "  --grab-x M    a grab: the ball's start, metres ahead (dribble_grab: 0.165)\n"
     "  --trace       body, head, joints and ball every 4th frame\n";
@@ -78,6 +81,14 @@ int main(int argc, char** argv) {
       setup.settle_frames = std::atoi(argv[++a]);
     } else if (arg == "--spawned") {
       setup.from_walk_stand = false;
+    } else if (arg == "--walk-in" && a + 1 < argc) {
+      motion::WalkCommand& walk = setup.walk_in;
+      if (std::sscanf(argv[++a], "%lf,%lf,%lf,%lf", &walk.forward, &walk.left, &walk.turn,
+                      &setup.walk_in_time) != 4 || setup.walk_in_time < 0) {
+        std::fprintf(stderr, "itinerary-tuner: --walk-in wants F,L,T,S (four numbers, S >= 0): %s\n",
+                     argv[a]);
+        return 2;
+      }
     } else if (arg == "--grid" && a + 1 < argc) {
       grid = std::atof(argv[++a]);
     } else if (arg == "--trace") {
@@ -125,8 +136,8 @@ int main(int argc, char** argv) {
         const Eigen::Matrix3d R = trial.X_WB().linear();
         const Eigen::Vector3d ball = trial.ball().p_WBall;
         std::printf(
-            "    t %.3f body %.3f %.3f %.3f pitch %.0f roll %.0f up %.2f ball %.3f %.3f %.3f\n",
-            trial.time(), p.x(), p.y(), p.z(), std::asin(-R(2, 0)) * 57.3,
+            "    t %.3f body %.3f %.3f %.3f yaw %.1f pitch %.0f roll %.0f up %.2f ball %.3f %.3f %.3f\n",
+            trial.time(), p.x(), p.y(), p.z(), trial.yaw() * kRadToDeg, std::asin(-R(2, 0)) * 57.3,
             std::atan2(R(2, 1), R(2, 2)) * 57.3, trial.up_z(), ball.x(), ball.y(), ball.z());
         std::printf("    joints");
         for (std::size_t j = 0; j < kNumJoints; ++j) {

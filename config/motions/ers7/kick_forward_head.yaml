@@ -22,6 +22,15 @@
 # 3.79 m mean against 1.66 m; through the engine, ten seeds anywhere within the
 # 8 mm tolerance: 3.48-4.10 m, direction within 2.3 deg, the robot standing
 # (engine_simulation_test). From the centre spot it reaches the goal.
+#
+# The ball point moved from 200 to 210 mm: after a walk that turned (a robot
+# lining up on the ball), a ball up to 13 mm nearer than 200 mm was met early
+# by the lowering face, the lunge stalled against it and the body yawed past
+# it: 0.04-0.09 m (itinerary-tuner --grid 13 --walk-in 0,0,0.3,2). Balls
+# farther than the point do not fail so. At 210 mm the same grids roll it
+# 2.2 m or more after each of five walks; standing, ten seeds 3.06-3.66 m.
+# (In matches the head also tracked the ball until the kick began, and the
+# face came down early at any distance; the engine now holds the stand's head.)
 
 name: kick_forward_head
 kind: kick
@@ -32,10 +41,10 @@ joints: [head_tilt, head_pan, head_nod,
          rear_right_rotator, rear_right_abductor, rear_right_knee]
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
-  ball_R: [0.200, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
+  ball_R: [0.210, 0.0]    # [m] ball centre in R: straight ahead, under the lowered face
   tolerance: 0.008        # [m]
   direction_deg: 0        # straight ahead
-  distance: 3.94          # [m] typical roll on the carpet (median of ten seeds)
+  distance: 3.37          # [m] typical roll on the carpet (median of ten seeds)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee

@@ -87,6 +87,36 @@ TEST(ItineraryPhysics, StandHoldsTheBodyLevelAtItsHeight) {
 TEST(ItineraryPhysics, ForwardHeadKickSendsTheBallThreeMetresStraightAhead) {
   ExpectKick("kick_forward_head", 3.0, 20 * kDeg);
 }
+// A robot lines up on the ball walking and turning, and places it only to
+// about a centimetre. After such walks (turning left, and forward, right and
+// turning right), a ball anywhere on the 3 x 3 grid of +-13 mm around the kick
+// point still goes 2 m or more (a ball 13 mm short of a point at 200 mm moved
+// 0.04-0.09 m: the face met it early, the lunge stalled and the body yawed).
+TEST(ItineraryPhysics, ForwardHeadKickStrikesAfterAWalkThatTurned) {
+  const motion::Itinerary* kick = Ers7().library.Find("kick_forward_head");
+  ASSERT_NE(kick, nullptr);
+  for (const motion::WalkCommand& walk : {motion::WalkCommand{0, 0, 0.3},
+                                          motion::WalkCommand{0.05, -0.02, -0.3}}) {
+    RigSetup setup;
+    setup.root = UCHILE_SOURCE_ROOT;
+    setup.walk_in = walk;
+    setup.walk_in_time = 2.0;
+    ItineraryRig rig(setup, *Ers7().library.Find("stand"));
+    double shortest = 1e9;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        const Eigen::Vector2d offset(0.013 * dx, 0.013 * dy);
+        const KickResult result = rig.Kick(*kick, 0, 8.0, &offset);
+        EXPECT_GE(result.distance, 2.0) << "turn " << walk.turn << ", ball at " << offset.transpose();
+        EXPECT_LE(std::abs(result.direction), 15 * kDeg)
+            << "turn " << walk.turn << ", ball at " << offset.transpose();
+        shortest = std::min(shortest, result.distance);
+      }
+    }
+    std::printf("after walking (%.2f, %.2f, %.2f): the shortest of nine kicks %.2f m\n", walk.forward,
+                walk.left, walk.turn, shortest);
+  }
+}
 TEST(ItineraryPhysics, LeftSideKickSendsTheBallOneAndAHalfMetresToTheLeft) {
   ExpectKick("kick_left_side", 1.5, 20 * kDeg);
 }
