@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <numbers>
 #include <vector>
 
@@ -88,15 +89,16 @@ TEST(ItineraryPhysics, ForwardHeadKickSendsTheBallThreeMetresStraightAhead) {
   ExpectKick("kick_forward_head", 3.0, 20 * kDeg);
 }
 // A robot lines up on the ball walking and turning, and places it only to
-// about a centimetre. After such walks (turning left, and forward, right and
-// turning right), a ball anywhere on the 3 x 3 grid of +-13 mm around the kick
-// point still goes 2 m or more (a ball 13 mm short of a point at 200 mm moved
-// 0.04-0.09 m: the face met it early, the lunge stalled and the body yawed).
-TEST(ItineraryPhysics, ForwardHeadKickStrikesAfterAWalkThatTurned) {
-  const motion::Itinerary* kick = Ers7().library.Find("kick_forward_head");
-  ASSERT_NE(kick, nullptr);
-  for (const motion::WalkCommand& walk : {motion::WalkCommand{0, 0, 0.3},
-                                          motion::WalkCommand{0.05, -0.02, -0.3}}) {
+// within millimetres. After each of `walks` (2 s each) every ball on the 3 x 3
+// grid of +-`grid` m around the kick point goes at least `min_distance` m,
+// within `max_error` of the kick's way.
+const motion::WalkCommand kTurningLeft{0, 0, 0.3}, kForwardRightTurningRight{0.05, -0.02, -0.3};
+
+void ExpectKickAfterWalks(const char* name, std::initializer_list<motion::WalkCommand> walks, double grid,
+                          double min_distance, double max_error) {
+  const motion::Itinerary* kick = Ers7().library.Find(name);
+  ASSERT_NE(kick, nullptr) << name;
+  for (const motion::WalkCommand& walk : walks) {
     RigSetup setup;
     setup.root = UCHILE_SOURCE_ROOT;
     setup.walk_in = walk;
@@ -105,17 +107,35 @@ TEST(ItineraryPhysics, ForwardHeadKickStrikesAfterAWalkThatTurned) {
     double shortest = 1e9;
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
-        const Eigen::Vector2d offset(0.013 * dx, 0.013 * dy);
+        const Eigen::Vector2d offset(grid * dx, grid * dy);
         const KickResult result = rig.Kick(*kick, 0, 8.0, &offset);
-        EXPECT_GE(result.distance, 2.0) << "turn " << walk.turn << ", ball at " << offset.transpose();
-        EXPECT_LE(std::abs(result.direction), 15 * kDeg)
-            << "turn " << walk.turn << ", ball at " << offset.transpose();
+        const double error = std::remainder(result.direction - kick->kick->direction, 2 * std::numbers::pi);
+        EXPECT_GE(result.distance, min_distance)
+            << name << " after turning " << walk.turn << ", ball at " << offset.transpose();
+        EXPECT_LE(std::abs(error), max_error)
+            << name << " after turning " << walk.turn << ", ball at " << offset.transpose();
         shortest = std::min(shortest, result.distance);
       }
     }
-    std::printf("after walking (%.2f, %.2f, %.2f): the shortest of nine kicks %.2f m\n", walk.forward,
-                walk.left, walk.turn, shortest);
+    std::printf("%s after walking (%.2f, %.2f, %.2f): the shortest of nine kicks %.2f m\n", name,
+                walk.forward, walk.left, walk.turn, shortest);
   }
+}
+
+// A ball 13 mm short of a point at 200 mm moved 0.04-0.09 m after such walks:
+// the face met it early, the lunge stalled and the body yawed. The point is at 210 mm.
+TEST(ItineraryPhysics, ForwardHeadKickStrikesAfterAWalkThatTurned) {
+  ExpectKickAfterWalks("kick_forward_head", {kTurningLeft, kForwardRightTurningRight}, 0.013, 2.0, 15 * kDeg);
+}
+// On +-8 mm, beyond their 5 mm tolerance (a robot's vision adds its error):
+// with the points 30 mm out, balls 8 mm nearer the middle stayed under the
+// chest after these walks (the left kick 0.23-0.27 m); the points are 36 and 34 mm out.
+// Not yet: the right kick after the walk turning right leaves a ball 5 mm
+// nearer the middle under the chest (0.2 m); farther out its standing kick
+// falls under 1.5 m.
+TEST(ItineraryPhysics, SideKicksStrikeAfterAWalkThatTurned) {
+  ExpectKickAfterWalks("kick_left_side", {kTurningLeft, kForwardRightTurningRight}, 0.008, 1.0, 20 * kDeg);
+  ExpectKickAfterWalks("kick_right_side", {kTurningLeft}, 0.008, 1.0, 20 * kDeg);
 }
 TEST(ItineraryPhysics, LeftSideKickSendsTheBallOneAndAHalfMetresToTheLeft) {
   ExpectKick("kick_left_side", 1.5, 20 * kDeg);
