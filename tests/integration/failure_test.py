@@ -85,6 +85,10 @@ def bad_command_lines_are_clear_errors():
     for program in ("perceptual", "engine", "lockstep-driver", "log-compare"):
         proc = run([binary(program), "--help"], timeout=10)
         check(proc.returncode == 0 and "Usage:" in proc.stdout, f"{program} --help")
+    for args, expected in [(["--walk-in", "0.1,0,0"], "--walk-in wants F,L,T,S"),
+                           (["--walk-in", "0,0,0.3,2", "--spawned", "x.yaml"], "not with --spawned")]:
+        proc = run([binary("itinerary-tuner"), *args], timeout=10)
+        check(proc.returncode == 2 and expected in proc.stderr, f"itinerary-tuner {args}: {proc.stderr!r}")
     for program in ("uchile-match", "uchilsim-learn", "colour-trainer", "field-picture",
                     "localization-picture", "vision-picture", "render-demo", "walk-probe", "itinerary-tuner"):
         proc = run([binary(program), "--help"], timeout=10)

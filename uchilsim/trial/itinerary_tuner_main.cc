@@ -6,7 +6,7 @@
 // the walk's stand, the library's `stand`, the settle, the kick), the ball put
 // at the kick point in R as the kick starts (jittered as the seed says, or on
 // the --grid of offsets); --spawned starts them in the stand posture instead
-// (R the start pose).
+// (R the start pose); --walk-in walks first, as a robot lining up on the ball.
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -104,6 +104,10 @@ int main(int argc, char** argv) {
     } else {
       files.push_back(arg);
     }
+  }
+  if (setup.walk_in_time > 0 && !setup.from_walk_stand) {
+    std::fprintf(stderr, "itinerary-tuner: --walk-in walks through the motion engine: not with --spawned\n");
+    return 2;
   }
   if (files.empty()) {
     std::fprintf(stderr, "itinerary-tuner: no itinerary FILE given\n%s", kUsage);
