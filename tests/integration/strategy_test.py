@@ -27,7 +27,6 @@ import hashlib
 import json
 import math
 import os
-import struct
 import sys
 import tempfile
 
@@ -50,15 +49,6 @@ PRESS_REACH = 1.3
 THROW_BLIND = 3.0  # [s] after a ball throw the robots still go where the ball was
 
 
-def _status(data):
-    """strategy_status_t (platform/msgs/strategy_status_t.lcm), decoded by hand after the fingerprint."""
-    utime, role, state, behaviour, activity, x, y, theta, has_destination, dx, dy, kicks = struct.unpack_from(
-        ">q4b3db2dh", data, 8)
-    return {"t": utime * 1e-6, "role": role, "state": state, "behaviour": behaviour, "activity": activity,
-            "x": x, "y": y, "theta": theta, "has_destination": bool(has_destination), "destination": (dx, dy),
-            "kicks": kicks}
-
-
 def _match(out, scenario, scene, seed, half_length):
     proc = run([binary("uchile-match"), "--robots", "1", "--scenario", scenario, "--scene",
                 os.path.join(ROOT, "config", "scenes", scene + ".yaml"), "--halves", "1", "--half-length",
@@ -73,7 +63,7 @@ def _match(out, scenario, scene, seed, half_length):
             utime, poses = lcm_log.ground_truth(data)
             truth.append((utime * 1e-6, poses))
         elif channel.endswith("/strategy"):
-            status.setdefault(channel.split("/")[0], []).append(_status(data))
+            status.setdefault(channel.split("/")[0], []).append(lcm_log.strategy_status(data))
     return result, truth, status
 
 

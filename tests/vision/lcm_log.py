@@ -55,3 +55,21 @@ def ground_truth(data):
         w, qx, qy, qz = v[3:7]
         poses[name] = (v[0], v[1], math.atan2(2 * (w * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz)))
     return utime, poses
+
+
+def strategy_status(data):
+    """strategy_status_t (platform/msgs/strategy_status_t.lcm), decoded by hand after the fingerprint;
+    the pose and destination in the team's frame W."""
+    utime, role, state, behaviour, activity, x, y, theta, has_destination, dx, dy, kicks = struct.unpack_from(
+        ">q4b3db2dh", data, 8)
+    return {"t": utime * 1e-6, "role": role, "state": state, "behaviour": behaviour, "activity": activity,
+            "x": x, "y": y, "theta": theta, "has_destination": bool(has_destination), "destination": (dx, dy),
+            "kicks": kicks}
+
+
+def game_state(data):
+    """The leading fields of game_state_t (platform/msgs/game_state_t.lcm) after the fingerprint:
+    utime, phase, half, seconds_remaining, kickoff_team, score[2], blue_goal_color."""
+    utime, phase, half, seconds, kickoff, blue, red, blue_goal_color = struct.unpack_from(">qbbibhhb", data, 8)
+    return {"t": utime * 1e-6, "phase": phase, "half": half, "seconds_remaining": seconds,
+            "kickoff_team": kickoff, "score": (blue, red), "blue_goal_color": blue_goal_color}
