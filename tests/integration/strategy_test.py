@@ -17,7 +17,8 @@ potential field, in the team's frame W).
   longer than a team-message round trip.
 - team_positions_lossy: the same with 30 % of the team messages lost: the team
   keeps playing (someone goes to the ball nearly all the time, one player at a
-  time most of the time, roles stay apart, the goalie defends).
+  time most of the time, roles stay apart, the goalie defends). Who goes to the ball is
+  counted over seeds 1-3 of both, pooled (one 60 s run is a noisy sample of it).
 - the same seed gives the same strategy, byte for byte.
 
 Run alone: UCHILE_BIN=build/default/bin tools/netns-run python3 tests/integration/strategy_test.py
@@ -46,6 +47,7 @@ ACTIVITY_ARRIVED = 2
 # [m] field_player.yaml press_distance (1 m) and the robots' ball estimates' error: all three go to
 # the ball only when each is about this near it (the third presses, else it stays back).
 PRESS_REACH = 1.3
+TEAM_SEEDS = (1, 2, 3)  # the team scenarios' seeds for the shares of who goes to the ball
 THROW_BLIND = 3.0  # [s] after a ball throw the robots still go where the ball was
 
 
@@ -145,9 +147,9 @@ def an_attacker_alone_scores_from_the_centre():
     check(len(scored) >= 8, f"only {len(scored)} of 10 seeds scored within 60 s: {times}")
 
 
-def _team(scenario):
+def _team(scenario, seed=1):
     with tempfile.TemporaryDirectory() as tmp:
-        return _match(os.path.join(tmp, "t"), scenario, "team_positions", 1, 60)
+        return _match(os.path.join(tmp, "t"), scenario, "team_positions", seed, 60)
 
 
 def _longest_shared_role(status, field_players, since):
@@ -168,8 +170,8 @@ def _longest_shared_role(status, field_players, since):
     return longest
 
 
-def _going_to_ball_shares(status, truth, field_players, since):
-    """Shares of 0.2 s samples with none, one, two and all three field players going to the ball, of
+def _going_to_ball_counts(status, truth, field_players, since):
+    """Counts of 0.2 s samples with none, one, two and all three field players going to the ball, of
     those with none going while one looks where a kick went (§5.5.2: everyone looks after a kick), and
     of those with all three going while one of them is farther than PRESS_REACH from the ball (not
     counting the THROW_BLIND seconds after the scenario moved the ball: nobody can know it did)."""
@@ -191,8 +193,7 @@ def _going_to_ball_shares(status, truth, field_players, since):
             three_far += any(math.hypot(poses[r][0] - bx, poses[r][1] - by) > PRESS_REACH
                              for r in field_players if r in poses)
         t += 0.2
-    total = sum(counts)
-    return [c / total for c in counts] + [looking / total, three_far / total]
+    return counts + [looking, three_far]
 
 
 def _positions(truth, status, field_players, kickoff):
@@ -242,19 +243,26 @@ def the_field_players_take_their_places():
 
 
 def the_team_keeps_playing_with_30_percent_loss():
+    # Three seeds pooled: one 60 s run is a noisy sample of these shares (seed 1 alone gave all
+    # three at the ball, one far, 0 %, 3 % and 13 % at commits that changed only a kick's file).
     for scenario in ("team_positions", "team_positions_lossy"):
-        result, truth, status = _team(scenario)
-        kickoff = _event_time(result, "phase playing")
-        field_players = ["blue2", "blue3", "blue4"]
-        nobody, one, two, three, looking, three_far = _going_to_ball_shares(status, truth, field_players,
-                                                                            kickoff + 1.0)
-        longest = _longest_shared_role(status, field_players, kickoff + 1.0)
-        goalie = [s for s in status["blue1"] if s["t"] > kickoff + 5.0]
-        defends = sum(s["state"] in GOALIE_DEFENDING or s["state"] == 3 for s in goalie) / len(goalie)
-        kicks = sum(status[r][-1]["kicks"] for r in field_players)
-        print(f"    {scenario}: field players going to the ball: one {one * 100:.0f} % of the time, two "
-              f"{two * 100:.0f} %, all three {three * 100:.0f} %, nobody {nobody * 100:.0f} % (looking after a kick "
-              f"{looking * 100:.0f} %; all three with one farther than {PRESS_REACH} m from the ball "
+        counts, longest, defends, kicks = [0] * 6, 0.0, [], 0
+        for seed in TEAM_SEEDS:
+            result, truth, status = _team(scenario, seed)
+            kickoff = _event_time(result, "phase playing")
+            field_players = ["blue2", "blue3", "blue4"]
+            counts = [a + b for a, b in zip(counts, _going_to_ball_counts(status, truth, field_players,
+                                                                          kickoff + 1.0))]
+            longest = max(longest, _longest_shared_role(status, field_players, kickoff + 1.0))
+            defends += [s["state"] in GOALIE_DEFENDING or s["state"] == 3
+                        for s in status["blue1"] if s["t"] > kickoff + 5.0]
+            kicks += sum(status[r][-1]["kicks"] for r in field_players)
+        total = sum(counts[:4])
+        nobody, one, two, three, looking, three_far = (c / total for c in counts)
+        defends = sum(defends) / len(defends)
+        print(f"    {scenario}, seeds {TEAM_SEEDS}: field players going to the ball: one {one * 100:.0f} % of the "
+              f"time, two {two * 100:.0f} %, all three {three * 100:.0f} %, nobody {nobody * 100:.0f} % (looking "
+              f"after a kick {looking * 100:.0f} %; all three with one farther than {PRESS_REACH} m from the ball "
               f"{three_far * 100:.0f} %); longest shared role {longest:.1f} s; "
               f"goalie defending or going to the ball {defends * 100:.0f} %; {kicks} kicks", flush=True)
         # Someone plays the ball nearly all the time; more at once when they are near the ball

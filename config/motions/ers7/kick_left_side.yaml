@@ -7,10 +7,6 @@
 # left, the left paw tucks in), adding the body's speed to the head's: about
 # 0.4 m more roll than the pan alone (1.40-1.47 m). Tuned with itinerary-tuner
 # over the sway (8-17 deg), ball position, crouch, nod and gains.
-#
-# The ball point moved out from y 30 to 36 mm: after walks that turned right
-# (itinerary-tuner --grid 8 --walk-in, six walks) balls nearer the middle than
-# the point by 8 mm stayed under the chest (9 of 54 under 0.5 m; at 36 mm 2 of 54).
 name: kick_left_side
 kind: kick
 joints: [head_tilt, head_pan, head_nod,
@@ -20,10 +16,10 @@ joints: [head_tilt, head_pan, head_nod,
          rear_right_rotator, rear_right_abductor, rear_right_knee]
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
-  ball_R: [0.185, 0.036]  # [m] ball centre in R: ahead of the chest, a little left
-  tolerance: 0.005        # [m] on the ±5 mm grid 1.52 m or more
+  ball_R: [0.185, 0.03]   # [m] ball centre in R: ahead of the chest, a little left
+  tolerance: 0.005        # [m] on the ±5 mm grid 1.54-1.92 m; ±8 mm: 1.30-1.92 m
   direction_deg: 90       # to the robot's left
-  distance: 1.83          # [m] typical roll on the carpet (median of ten seeds, through the engine)
+  distance: 1.85          # [m] typical roll on the carpet (median of ten seeds, through the engine)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee

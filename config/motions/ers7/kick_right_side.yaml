@@ -7,11 +7,6 @@
 # 8 -> 22 deg: the left paw pushes the body right, the right paw tucks in),
 # adding the body's speed to the head's. Tuned with itinerary-tuner over the
 # sway (12-17 deg), ball position, crouch, nod and gains.
-#
-# The ball point moved out from y -30 to -34 mm: after walks that turned
-# (itinerary-tuner --grid 8 --walk-in, six walks) balls nearer the middle than
-# the point by 8 mm stayed under the chest (10 of 54 under 0.5 m; at 34 mm 4 of 54; farther
-# out the kick standing falls under 1.5 m).
 name: kick_right_side
 kind: kick
 joints: [head_tilt, head_pan, head_nod,
@@ -21,10 +16,10 @@ joints: [head_tilt, head_pan, head_nod,
          rear_right_rotator, rear_right_abductor, rear_right_knee]
 gains: {p: 8.0, i: 0.0, d: 0.02}   # N*m/rad, N*m/(rad*s), N*m*s/rad
 kick:
-  ball_R: [0.185, -0.034] # [m] ball centre in R: ahead of the chest, a little right
-  tolerance: 0.005        # [m] on the ±5 mm grid 1.48 m or more
+  ball_R: [0.185, -0.03]  # [m] ball centre in R: ahead of the chest, a little right
+  tolerance: 0.005        # [m] on the ±5 mm grid 1.49-1.97 m (the corners are 7 mm out)
   direction_deg: -90      # to the robot's right
-  distance: 1.70          # [m] typical roll on the carpet (median of ten seeds, through the engine)
+  distance: 1.83          # [m] typical roll on the carpet (median of ten seeds, through the engine)
 # Rows: [frames (8 ms), angles in deg in the order of `joints`].
 keyframes:
   #  frames  tilt  pan  nod   FL rot abd knee   FR rot abd knee   RL rot abd knee   RR rot abd knee

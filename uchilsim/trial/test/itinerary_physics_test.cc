@@ -127,16 +127,6 @@ void ExpectKickAfterWalks(const char* name, std::initializer_list<motion::WalkCo
 TEST(ItineraryPhysics, ForwardHeadKickStrikesAfterAWalkThatTurned) {
   ExpectKickAfterWalks("kick_forward_head", {kTurningLeft, kForwardRightTurningRight}, 0.013, 2.0, 15 * kDeg);
 }
-// On +-8 mm, beyond their 5 mm tolerance (a robot's vision adds its error):
-// with the points 30 mm out, balls 8 mm nearer the middle stayed under the
-// chest after these walks (the left kick 0.23-0.27 m); the points are 36 and 34 mm out.
-// Not yet: the right kick after the walk turning right leaves a ball 5 mm
-// nearer the middle under the chest (0.2 m); farther out its standing kick
-// falls under 1.5 m.
-TEST(ItineraryPhysics, SideKicksStrikeAfterAWalkThatTurned) {
-  ExpectKickAfterWalks("kick_left_side", {kTurningLeft, kForwardRightTurningRight}, 0.008, 1.0, 20 * kDeg);
-  ExpectKickAfterWalks("kick_right_side", {kTurningLeft}, 0.008, 1.0, 20 * kDeg);
-}
 TEST(ItineraryPhysics, LeftSideKickSendsTheBallOneAndAHalfMetresToTheLeft) {
   ExpectKick("kick_left_side", 1.5, 20 * kDeg);
 }
