@@ -31,6 +31,10 @@ struct BehaviourCommand {
   Eigen::Vector2d p_W_target = Eigen::Vector2d::Zero();
   /// [m] in W: where kGoToBallAndKick kicks to; zero otherwise.
   Eigen::Vector2d p_W_kick_target = Eigen::Vector2d::Zero();
+  /// [m] kGoToBallAndKick with a teammate closer to the ball playing it: come
+  /// this far behind the ball on its way to the target and line up no kick
+  /// (take the rebound); 0: play it.
+  double hold_off = 0;
   /// The robot should help its localization (report §5.1.2: its pose
   /// uncertainty is too high and it is not kicking).
   bool localize = false;

@@ -156,7 +156,7 @@ PotentialField Behaviours::PositioningField(const WorldModel& world, Role role,
 }
 
 PotentialField Behaviours::ApproachField(const WorldModel& world, const Eigen::Vector2d& p_W_ball,
-                                         const Eigen::Vector2d& p_W_target, bool avoid_area) const {
+                                         const Eigen::Vector2d& p_W_target, bool avoid_area, double behind) const {
   // Figure 15: the place behind the ball, on its line to the target, attracts,
   // and so does the line behind the ball that aligns the approach; the line
   // from the ball to the target and the ball itself repel (the robot goes
@@ -168,13 +168,15 @@ PotentialField Behaviours::ApproachField(const WorldModel& world, const Eigen::V
   AddTeammates(world, &f);
   if (avoid_area) AddOwnArea(&f);
   const Eigen::Vector2d u = Unit(p_W_target - p_W_ball, {1, 0}), n(-u.y(), u.x());
-  const double b = params_.approach_distance;
+  const double b = behind;
   // The place behind the ball stays on the field (a ball at a line is played from inside).
   const Eigen::Vector2d inside(field_.length / 2 - params_.line_clearance, field_.width / 2 - params_.line_clearance);
-  const Eigen::Vector2d behind = (p_W_ball - b * u).cwiseMax(-inside).cwiseMin(inside);
-  f.points.push_back({behind, params_.goal_weight});
+  const Eigen::Vector2d place = (p_W_ball - b * u).cwiseMax(-inside).cwiseMin(inside);
+  f.points.push_back({place, params_.goal_weight});
   f.points.push_back({p_W_ball, params_.approach_ball_weight});
-  f.segments.push_back({p_W_ball - b * u, p_W_ball - params_.approach_line_length * u, params_.approach_line_weight});
+  // The line behind keeps its length (approach_line_length - approach_distance) from the place on.
+  const double line_end = params_.approach_line_length + (b - params_.approach_distance);
+  f.segments.push_back({p_W_ball - b * u, p_W_ball - line_end * u, params_.approach_line_weight});
   f.segments.push_back({p_W_ball + 0.10 * u, p_W_ball + params_.approach_block_length * u,
                         params_.approach_block_weight});
   const Eigen::Vector2d from_ball = world.x_W.head<2>() - p_W_ball;
@@ -371,7 +373,7 @@ double Behaviours::DetourSide(const WorldModel& world, const Eigen::Vector2d& ba
 }
 
 void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_kick_target, bool avoid_area,
-                                 MotionRequest* out) {
+                                 MotionRequest* out, double hold_off) {
   const double now = world.time;
   const bool at_goal = (p_W_kick_target - Eigen::Vector2d(field_.length / 2, 0)).norm() < 1e-6;
   // Vision's ball, carried by odometry, stays better than the pose's for a
@@ -421,6 +423,9 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
   }
   const bool blocked = now < blocked_until_;
   if (now < missed_until_ && pushable && stage_ != Stage::kKick && stage_ != Stage::kPush) enter(Stage::kPush);
+  // Holding off, a teammate plays the ball: two lining up on it block each
+  // other (decision 0009). A kick under way goes on.
+  if (hold_off > 0 && stage_ != Stage::kKick && stage_ != Stage::kApproach) enter(Stage::kApproach);
 
   switch (stage_) {
     case Stage::kKick:
@@ -450,14 +455,17 @@ void Behaviours::GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d&
                           std::any_of(kicks_.begin(), kicks_.end(), [&](const KickOption& k) {
                             return std::abs(k.direction) >= params_.side_kick_angle;
                           });
-      if (distance < params_.near_distance && (behind < params_.align_cone || beside)) enter(Stage::kLineUp);
+      if (hold_off <= 0 && distance < params_.near_distance && (behind < params_.align_cone || beside)) {
+        enter(Stage::kLineUp);
+      }
       break;
     }
   }
 
   switch (stage_) {
     case Stage::kApproach: {
-      const PotentialField f = ApproachField(world, ball_W, p_W_target, avoid_area);
+      const PotentialField f =
+          ApproachField(world, ball_W, p_W_target, avoid_area, hold_off > 0 ? hold_off : params_.approach_distance);
       GoToObjective(world, f, ball_W, out);
       BallTracking(world, out);
       activity_ = Activity::kApproaching;
@@ -650,7 +658,7 @@ void Behaviours::RunBehaviour(const BehaviourCommand& command, const WorldModel&
                               const TeamFrame& frame, MotionRequest* out) {
   switch (command.behaviour) {
     case HighLevelBehaviour::kGoToBallAndKick:
-      GoToBallAndKick(world, command.p_W_kick_target, role != Role::kGoalie, out);
+      GoToBallAndKick(world, command.p_W_kick_target, role != Role::kGoalie, out, command.hold_off);
       return;  // no localization help while attempting a kick (§5.1.2)
     case HighLevelBehaviour::kLookKickTarget: {
       // The target, until vision sees the ball on its way there, or for

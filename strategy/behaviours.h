@@ -166,13 +166,16 @@ class Behaviours {
   /// Head only (and Stand Still when told to): the ball.
   void BallTracking(const WorldModel& world, motion::MotionRequest* out) const;
   /// Body and head: to the ball, kick it toward `p_W_target`.
+  /// With `hold_off` > 0 it keeps that far behind the ball and lines up nothing
+  /// (BehaviourCommand::hold_off); a kick under way goes on.
   void GoToBallAndKick(const WorldModel& world, const Eigen::Vector2d& p_W_target, bool avoid_area,
-                       motion::MotionRequest* out);
+                       motion::MotionRequest* out, double hold_off = 0);
 
   // The fields of Figures 14 and 15 and of the goalie, for tests and pictures.
   PotentialField PositioningField(const WorldModel& world, Role role, const Eigen::Vector2d& p_W_ball) const;
+  /// `behind` [m]: the place it leads to, this far behind the ball.
   PotentialField ApproachField(const WorldModel& world, const Eigen::Vector2d& p_W_ball,
-                               const Eigen::Vector2d& p_W_target, bool avoid_area) const;
+                               const Eigen::Vector2d& p_W_target, bool avoid_area, double behind) const;
   PotentialField GoalieField(const WorldModel& world, const Eigen::Vector2d& p_W_objective) const;
   /// A field that leads to `p_W_objective` around the teammates, inside the field.
   PotentialField ObjectiveField(const WorldModel& world, const Eigen::Vector2d& p_W_objective) const;

@@ -22,7 +22,11 @@ const char* FieldPlayerStateName(FieldPlayerState state) {
 }
 
 FieldPlayer::FieldPlayer(const Params& params, const FieldSpec& field)
-    : params_(params), p_W_opponent_goal_(field.length / 2, 0) {
+    : params_(params),
+      p_W_opponent_goal_(field.length / 2, 0),
+      own_goal_line_x_(-field.length / 2),
+      area_depth_(field.penalty_area_depth),
+      area_half_width_(field.penalty_area_width / 2) {
   trace_.reserve(64);
 }
 
@@ -65,12 +69,35 @@ bool FieldPlayer::Presses(const WorldModel& world, const BallKnowledge& ball, do
          CloserTeammates(world, ball.p_W_ball, own, margin) < params_.press_players;
 }
 
+bool FieldPlayer::CloserTeammateGoes(const WorldModel& world, const BallKnowledge& ball) const {
+  const double own = BallCost(world.x_W, ball.p_W_ball);
+  for (const TeammateInfo& t : world.teammates) {
+    if (t.message_age > params_.teammate_timeout || t.role == Role::kGoalie) continue;
+    if (t.going_to_ball && BallCost(t.x_W, ball.p_W_ball) + params_.going_margin < own) return true;
+  }
+  return false;
+}
+
+bool FieldPlayer::GoaliesBall(const WorldModel& world, const BallKnowledge& ball) const {
+  // A field player in its own penalty area is an illegal defender: going for
+  // a ball there it stands at the area's edge on a pose estimate that may be
+  // 0.5 m off, and three of them were penalised at once, leaving the goal
+  // empty (decision 0009). The goalie plays it.
+  if (!params_.leave_area_to_goalie) return false;
+  const Eigen::Vector2d& p = ball.p_W_ball;
+  if (p.x() > own_goal_line_x_ + area_depth_ || std::abs(p.y()) > area_half_width_) return false;
+  for (const TeammateInfo& t : world.teammates) {
+    if (t.role == Role::kGoalie && t.message_age <= params_.teammate_timeout) return true;
+  }
+  return false;
+}
+
 bool FieldPlayer::KeepsGoingToBall(const WorldModel& world, const BallKnowledge& ball) const {
   // "Another player goes to ball": another player is closer and goes to play
   // it (or is clearly closer). A farther player going too does not stop this
   // one; it stops itself; one going too and about as close (going_margin:
   // the robots' ball estimates differ by that much) stops neither (decision 0009).
-  if (ball.lost) return false;
+  if (ball.lost || GoaliesBall(world, ball)) return false;
   const double own = BallCost(world.x_W, ball.p_W_ball);
   for (const TeammateInfo& t : world.teammates) {
     if (t.message_age > params_.teammate_timeout || t.role == Role::kGoalie) continue;
@@ -83,7 +110,7 @@ bool FieldPlayer::KeepsGoingToBall(const WorldModel& world, const BallKnowledge&
 }
 
 bool FieldPlayer::CanGoToBall(const WorldModel& world, const BallKnowledge& ball) const {
-  if (ball.lost) return false;
+  if (ball.lost || GoaliesBall(world, ball)) return false;
   const double own = BallCost(world.x_W, ball.p_W_ball);
   // The next field player (the goalie does not count, §5.5.2) and whether any
   // other field player is going already.
@@ -172,6 +199,10 @@ void FieldPlayer::Update(const WorldModel& world, Output* out) {
       c.has_target = true;
       c.p_W_target = ball.p_W_ball;
       c.p_W_kick_target = p_W_opponent_goal_;  // "always aimed at the opposite goal"
+      // Pressing behind a closer teammate: two of ours lining up on one ball
+      // blocked each other (48 of 62 such kicks fell short, decision 0009);
+      // from behind, this one takes the rebound.
+      if (params_.press_hold_off > 0 && CloserTeammateGoes(world, ball)) c.hold_off = params_.press_hold_off;
       break;
     case FieldPlayerState::kLookingToObjective:
       c.behaviour = HighLevelBehaviour::kLookKickTarget;
@@ -194,6 +225,8 @@ void ReadParams(ParamReader& reader, FieldPlayer::Params* params) {
   ReadInRange(reader, "press_distance", 0.0, 10.0, "m", &params->press_distance);
   ReadInRange(reader, "press_distance_ahead", 0.0, 10.0, "m", &params->press_distance_ahead);
   reader.Read("press_defender", &params->press_defender);
+  ReadInRange(reader, "press_hold_off", 0.0, 3.0, "m", &params->press_hold_off);
+  reader.Read("leave_area_to_goalie", &params->leave_area_to_goalie);
   ReadInRange(reader, "angle_weight", 0.0, 5.0, "m/rad", &params->angle_weight);
   ReadInRange(reader, "look_time", 0.0, 30.0, "s", &params->look_time);
   ReadInRange(reader, "still_near_time", 0.0, 30.0, "s", &params->still_near_time);

@@ -22,7 +22,8 @@
 //                   --ball lost--> searching ball
 //   going to ball   --ball kicked--> looking to objective
 //                   --another player goes to ball (a closer one goes, or one is
-//                     clearly closer; never during a kick)--> positioning
+//                     clearly closer, or the ball is in the own penalty area and
+//                     the goalie plays it; never during a kick)--> positioning
 //   looking to obj. --after short time--> searching ball
 // "Ball kicked" is anyone's kick, the goalie's too (§5.5.2).
 
@@ -55,6 +56,8 @@ class FieldPlayer {
     double press_distance = 1.0;  ///< [m] ... the others only this near it
     double press_distance_ahead = 0.0;  ///< [m] ... or this near in the opponent half (not the defender)
     bool press_defender = false;  ///< the defender presses too (else it keeps its line)
+    double press_hold_off = 0;  ///< [m] pressing with a closer teammate going: this far behind the ball, no kick (0: kick too)
+    bool leave_area_to_goalie = false;  ///< a ball in the own penalty area is the goalie's (while it plays)
     double angle_weight =
         0.20;  ///< [m/rad] cost of the ball's bearing in the distance measure (§5.1.2)
     double look_time = 2.0;  ///< [s] looking to objective before searching ("about two seconds")
@@ -95,9 +98,18 @@ class FieldPlayer {
   /// Field teammates whose cost to the ball is less than `own` by more than `margin`.
   int CloserTeammates(const WorldModel& world, const Eigen::Vector2d& p_W_ball, double own, double margin) const;
   bool Presses(const WorldModel& world, const BallKnowledge& ball, double own, double margin) const;
+  /// A field teammate going to the ball is closer to it by going_margin: this
+  /// one only presses.
+  bool CloserTeammateGoes(const WorldModel& world, const BallKnowledge& ball) const;
+  /// The ball is in the own penalty area and a goalie with a fresh message is
+  /// there to play it (leave_area_to_goalie).
+  bool GoaliesBall(const WorldModel& world, const BallKnowledge& ball) const;
 
   Params params_;
   Eigen::Vector2d p_W_opponent_goal_;
+  double own_goal_line_x_;   ///< [m] in W
+  double area_depth_;        ///< [m] of the penalty area, from the goal line
+  double area_half_width_;   ///< [m]
   FieldPlayerState state_ = FieldPlayerState::kSearchingBall;
   double entered_time_ = 0;
   bool entered_time_set_ = false;

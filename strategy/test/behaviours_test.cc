@@ -84,6 +84,40 @@ TEST(BehavioursTest, ABallAtTheGoalLineIsKickedStraightIn) {
   EXPECT_LT(std::abs(way), 0.35) << "toward the back's middle it would be 1.0 rad";
 }
 
+// Holding off (a closer teammate plays the ball): from every side the robot
+// comes to hold_off behind the ball on its way to the target and lines up no
+// kick; told to play it again, it kicks.
+TEST(BehavioursTest, HoldingOffComesBehindTheBallAndKicksNot) {
+  const FieldSpec field = Field();
+  const Eigen::Vector2d target(field.length / 2, 0), ball(0.5, 0.3);
+  const Eigen::Vector2d place = ball - 0.6 * (target - ball).normalized();
+  for (int a = 0; a < 8; ++a) {
+    const double angle = a * std::numbers::pi / 4;
+    Behaviours behaviours(ShippedParams(), field, Kicks());
+    KinematicRobot robot;
+    robot.ball = ball;
+    robot.world.x_W = {ball.x() + 0.9 * std::cos(angle), ball.y() + 0.9 * std::sin(angle), angle + 2.0};
+    MotionRequest r;
+    double closest = 1e9;
+    for (int i = 0; i < 20 * 125; ++i) {
+      robot.See();
+      behaviours.GoToBallAndKick(robot.world, target, true, &r, 0.6);
+      ASSERT_NE(r.body, MotionRequest::Body::kKick) << "start angle " << angle;
+      robot.Move(r, 0.008);
+      closest = std::min(closest, (robot.world.x_W.head<2>() - ball).norm());
+    }
+    EXPECT_LT((robot.world.x_W.head<2>() - place).norm(), 0.15)
+        << "start angle " << angle << ": ended at " << robot.world.x_W.transpose();
+    EXPECT_GT(closest, 0.25) << "start angle " << angle;
+    for (int i = 0; i < 20 * 125 && r.body != MotionRequest::Body::kKick; ++i) {
+      robot.See();
+      behaviours.GoToBallAndKick(robot.world, target, true, &r);
+      robot.Move(r, 0.008);
+    }
+    EXPECT_EQ(r.body, MotionRequest::Body::kKick) << "start angle " << angle << ": no kick once it plays";
+  }
+}
+
 // From anywhere around the ball the approach ends with the kick lined up and
 // asked for, aimed at the target, never having walked through the ball.
 TEST(BehavioursTest, GoToBallAndKickReachesAKickFromEverySide) {

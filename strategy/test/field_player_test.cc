@@ -153,6 +153,74 @@ TEST_F(FieldPlayerTest, TheGoalieNearerTheBallDoesNotStopAFieldPlayer) {
   EXPECT_EQ(Step(w), S::kGoingToBall);
 }
 
+// press_hold_off: pressing behind a closer teammate that goes, the robot
+// holds off (comes behind the ball, kicks not); closest, or with the closer
+// one not going, it plays the ball.
+TEST_F(FieldPlayerTest, PressingBehindACloserTeammateHoldsOff) {
+  FieldPlayer::Params params;
+  params.press_players = 2;
+  params.press_hold_off = 0.6;
+  FieldPlayer p(params, TestField());
+  FieldPlayer::Output out;
+  WorldModel w = Sees(1, 0.5);  // a teammate 0.5 m from the ball, the robot 1 m
+  w.teammates[1].going_to_ball = true;
+  w.p_W_ball = {0.9, 0};  // the robot 0.9 m: within press_distance
+  p.Update(w, &out);
+  ASSERT_EQ(out.state, S::kGoingToBall);
+  EXPECT_DOUBLE_EQ(out.command.hold_off, 0.6);
+  w.time += 0.1;
+  w.teammates[1].going_to_ball = false;  // it kicked or left: this one plays
+  p.Update(w, &out);
+  ASSERT_EQ(out.state, S::kGoingToBall);
+  EXPECT_EQ(out.command.hold_off, 0.0);
+  w.time += 0.1;
+  w.teammates[1].going_to_ball = true;
+  w.teammates[1].x_W = {1.8, 0, M_PI};  // as far as the robot
+  p.Update(w, &out);
+  EXPECT_EQ(out.command.hold_off, 0.0);
+}
+
+// leave_area_to_goalie: a ball in the own penalty area (-2.7 <= x <= -2.05,
+// |y| <= 0.65) is the goalie's while its messages come; just outside, or with
+// no goalie heard from, the field player goes.
+TEST_F(FieldPlayerTest, ABallInTheOwnPenaltyAreaIsLeftToTheGoalie) {
+  FieldPlayer::Params params;
+  params.leave_area_to_goalie = true;
+  FieldPlayer p(params, TestField());
+  WorldModel w = Sees();
+  w.x_W = {-1.6, 0.3, M_PI};
+  for (auto& t : w.teammates) t.x_W.x() = 1.5;  // the others far off
+  const auto at = [&](double x, double y) {
+    BallKnowledge ball;
+    ball.seen = ball.known_by_self = true;
+    ball.lost = false;
+    ball.p_W_ball = {x, y};
+    return ball;
+  };
+  EXPECT_FALSE(p.CanGoToBall(w, at(-2.3, 0.4)));
+  EXPECT_FALSE(p.KeepsGoingToBall(w, at(-2.3, 0.4)));
+  EXPECT_TRUE(p.CanGoToBall(w, at(-2.0, 0.4)));   // beyond the area's front line
+  EXPECT_TRUE(p.CanGoToBall(w, at(-2.3, 0.7)));   // beside it
+  w.teammates[0].message_age = 2.0;               // the goalie is not heard from (penalised)
+  EXPECT_TRUE(p.CanGoToBall(w, at(-2.3, 0.4)));
+  EXPECT_TRUE(p.KeepsGoingToBall(w, at(-2.3, 0.4)));
+
+  // The transition: going to ball --another player goes to ball--> positioning.
+  w.teammates[0].message_age = 0.1;
+  w.p_W_ball = {-1.9, 0.3};
+  FieldPlayer::Output out;
+  p.Update(w, &out);
+  ASSERT_EQ(out.state, S::kGoingToBall);
+  w.time += 0.1;
+  w.p_W_ball = {-2.2, 0.3};  // rolled into the area
+  p.Update(w, &out);
+  EXPECT_EQ(out.state, S::kPositioning);
+  EXPECT_EQ(p.trace().back().condition, Condition::kAnotherPlayerGoesToBall);
+
+  FieldPlayer report(FieldPlayer::Params{}, TestField());  // the report's rule: anywhere
+  EXPECT_TRUE(report.CanGoToBall(w, at(-2.3, 0.4)));
+}
+
 // press_players 2: the second closest near the ball goes too, the third not;
 // farther than press_distance nobody joins (press_players 1 is the report's rule, above).
 TEST_F(FieldPlayerTest, PressingTheTwoClosestNearTheBallGo) {

@@ -117,12 +117,14 @@ int Main(int argc, char** argv) {
   }
   const FieldSpec field = FieldSpec::Load(FieldFile(root / "models"));
   const ConfigPath path(root / "config", "", "");
-  const Behaviours b(LoadParams<Behaviours::Params>(path, "behaviours", nullptr), field, {});
+  const auto params = LoadParams<Behaviours::Params>(path, "behaviours", nullptr);
+  const Behaviours b(params, field, {});
 
   strategy::WorldModel world;
   const Eigen::Vector2d ball(0.6, -0.5), goal(field.length / 2, 0);
   Canvas approach = NewPanel(field, "going to the ball and kicking it at the goal (Figure 15)");
-  Draw(approach, b.ApproachField(world, ball, goal + Eigen::Vector2d(field.goal_depth / 2, 0), true),
+  Draw(approach, b.ApproachField(world, ball, goal + Eigen::Vector2d(field.goal_depth / 2, 0), true,
+                               params.approach_distance),
        ball, {{1.8, 0.8}, {-1.2, 1.2}, {1.5, -1.3}, {-1.5, -1.0}}, b);
 
   strategy::WorldModel team;
