@@ -210,7 +210,10 @@ void Behaviours::KeepIn(const WorldModel& world, bool field_player, MotionReques
   if (field_player) {
     const double front = -field_.length / 2 + field_.penalty_area_depth;
     const double side = field_.penalty_area_width / 2;
-    const double m = params_.area_keep_out;
+    // The penalty is judged on the true pose, the margin on the estimate: an
+    // uncertain robot keeps farther out (decision 0009).
+    const double m = std::clamp(params_.area_keep_out + params_.area_keep_out_sigma * world.pose_sigma.head<2>().norm(),
+                                params_.area_keep_out, std::max(params_.area_keep_out, params_.area_keep_out_max));
     const double out_front = front + m - p.x(), out_side = side + m - std::abs(p.y());
     if (out_front > 0 && out_side > 0) {
       const bool by_front = out_front < out_side;
@@ -714,6 +717,8 @@ void ReadParams(ParamReader& reader, Behaviours::Params* p) {
   ReadInRange(walk, "lookahead", 0.0, 2.0, "m", &p->lookahead);
   ReadInRange(walk, "line_keep_in", -0.5, 1.0, "m", &p->line_keep_in);
   ReadInRange(walk, "area_keep_out", -0.5, 1.0, "m", &p->area_keep_out);
+  ReadInRange(walk, "area_keep_out_sigma", 0.0, 5.0, "", &p->area_keep_out_sigma);
+  ReadInRange(walk, "area_keep_out_max", -0.5, 2.0, "m", &p->area_keep_out_max);
 
   ParamReader& fields = reader.Child("fields");
   ReadInRange(fields, "border_weight", 0.0, 10.0, "", &p->border_weight);

@@ -62,7 +62,9 @@ class Behaviours {
     int path_steps = 40;          ///< steps evaluated per tick
     double lookahead = 0.25;      ///< [m] along the path: where the robot heads
     double line_keep_in = 0.05;   ///< [m] closer to a boundary line than this, no walking further out
-    double area_keep_out = 0.15;  ///< [m] a field player this near the own penalty area walks no deeper
+    double area_keep_out = 0.15;  ///< [m] a field player this near the own penalty area walks no deeper, ...
+    double area_keep_out_sigma = 0;  ///< ... and farther by this many standard deviations of its position ...
+    double area_keep_out_max = 0.15;  ///< [m] ... up to this in all
 
     // Potential field weights (eq. 25; < 0 attracts). Lines per metre.
     double border_weight = 0.15;         ///< the four boundary lines, repulsive

@@ -17,7 +17,9 @@ walk:                       # "Go to an Objective"
   path_steps: 40            # force evaluations per tick
   lookahead: 0.25           # m along the path: where the robot heads
   line_keep_in: 0.05        # m: this near a boundary line no walk goes further out (10 cm beyond is a penalty)
-  area_keep_out: 0.15       # m: this near the own penalty area a field player walks no deeper (illegal defender)
+  area_keep_out: 0.15       # m: this near the own penalty area a field player walks no deeper (illegal defender), ...
+  area_keep_out_sigma: 1.0  # ... and farther by this many standard deviations of its position (the penalty goes by the true pose) ...
+  area_keep_out_max: 0.40   # m: ... up to this
 
 fields:                     # Figures 14 and 15
   border_weight: 0.15       # the four boundary lines

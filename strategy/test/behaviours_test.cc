@@ -410,5 +410,37 @@ TEST(BehavioursTest, WalksKeepFieldPlayersOutOfTheirOwnArea) {
   }
 }
 
+// The keep-out grows with the position's uncertainty (area_keep_out_sigma), up
+// to area_keep_out_max: the penalty is judged on the true pose.
+TEST(BehavioursTest, AnUncertainFieldPlayerKeepsFartherFromItsOwnArea) {
+  const FieldSpec field = Field();
+  const Behaviours::Params params = ShippedParams();
+  const double front = -field.length / 2 + field.penalty_area_depth;
+  ASSERT_GT(params.area_keep_out_sigma, 0.0);
+  for (const double sigma : {0.0, 0.1, 1.0}) {
+    Behaviours behaviours(params, field, Kicks());
+    KinematicRobot robot;
+    robot.world.x_W = {-1.2, 0.2, std::numbers::pi};
+    robot.world.pose_sigma = {sigma / std::sqrt(2.0), sigma / std::sqrt(2.0), 0.1};
+    BehaviourCommand command;
+    command.behaviour = HighLevelBehaviour::kGoaliePosition;
+    command.has_target = true;
+    command.p_W_target = {-field.length / 2 + 0.15, 0};
+    MotionRequest r;
+    double deepest = 1e9;
+    for (int i = 0; i < 20 * 125; ++i) {
+      robot.See();
+      behaviours.NewTick();
+      behaviours.Run(command, robot.world, Role::kDefender, TeamFrame{}, &r);
+      robot.Move(r, 0.008);
+      deepest = std::min(deepest, robot.world.x_W.x());
+    }
+    const double margin =
+        std::min(params.area_keep_out + params.area_keep_out_sigma * sigma, params.area_keep_out_max);
+    EXPECT_GT(deepest, front + margin - 0.01) << "sigma " << sigma;
+    EXPECT_LT(deepest, front + margin + 0.05) << "sigma " << sigma << ": it comes that near";
+  }
+}
+
 }  // namespace
 }  // namespace uchile::strategy
