@@ -82,12 +82,16 @@ bool FieldPlayer::GoaliesBall(const WorldModel& world, const BallKnowledge& ball
   // A field player in its own penalty area is an illegal defender: going for
   // a ball there it stands at the area's edge on a pose estimate that may be
   // 0.5 m off, and three of them were penalised at once, leaving the goal
-  // empty (decision 0009). The goalie plays it.
+  // empty (decision 0009). The goalie plays it. The robot's own ball estimate
+  // carries its pose's error, so the goalie's fresh sighting counts too: its
+  // pose, near its goal, is the better one.
   if (!params_.leave_area_to_goalie) return false;
-  const Eigen::Vector2d& p = ball.p_W_ball;
-  if (p.x() > own_goal_line_x_ + area_depth_ || std::abs(p.y()) > area_half_width_) return false;
+  const auto in_area = [&](const Eigen::Vector2d& p) {
+    return p.x() <= own_goal_line_x_ + area_depth_ && std::abs(p.y()) <= area_half_width_;
+  };
   for (const TeammateInfo& t : world.teammates) {
-    if (t.role == Role::kGoalie && t.message_age <= params_.teammate_timeout) return true;
+    if (t.role != Role::kGoalie || t.message_age > params_.teammate_timeout) continue;
+    return in_area(ball.p_W_ball) || (TeammateBallAge(t) <= params_.teammate_timeout && in_area(t.p_W_ball));
   }
   return false;
 }

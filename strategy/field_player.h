@@ -101,8 +101,9 @@ class FieldPlayer {
   /// A field teammate going to the ball is closer to it by going_margin: this
   /// one only presses.
   bool CloserTeammateGoes(const WorldModel& world, const BallKnowledge& ball) const;
-  /// The ball is in the own penalty area and a goalie with a fresh message is
-  /// there to play it (leave_area_to_goalie).
+  /// The ball is in the own penalty area, by the robot's estimate or by the
+  /// goalie's fresh sighting, and a goalie with a fresh message is there to
+  /// play it (leave_area_to_goalie).
   bool GoaliesBall(const WorldModel& world, const BallKnowledge& ball) const;
 
   Params params_;

@@ -201,6 +201,13 @@ TEST_F(FieldPlayerTest, ABallInTheOwnPenaltyAreaIsLeftToTheGoalie) {
   EXPECT_FALSE(p.KeepsGoingToBall(w, at(-2.3, 0.4)));
   EXPECT_TRUE(p.CanGoToBall(w, at(-2.0, 0.4)));   // beyond the area's front line
   EXPECT_TRUE(p.CanGoToBall(w, at(-2.3, 0.7)));   // beside it
+  // The robot's estimate has the ball outside, the goalie's fresh sighting inside:
+  // the robot's pose error shifts its ball estimate; the goalie's counts.
+  w.teammates[0].p_W_ball = {-2.2, 0.5};
+  w.teammates[0].ball_age = 0.2;
+  EXPECT_FALSE(p.CanGoToBall(w, at(-1.95, 0.7)));
+  w.teammates[0].ball_age = 1.5;  // an old sighting does not
+  EXPECT_TRUE(p.CanGoToBall(w, at(-1.95, 0.7)));
   w.teammates[0].message_age = 2.0;               // the goalie is not heard from (penalised)
   EXPECT_TRUE(p.CanGoToBall(w, at(-2.3, 0.4)));
   EXPECT_TRUE(p.KeepsGoingToBall(w, at(-2.3, 0.4)));
