@@ -378,6 +378,29 @@ TEST(BehavioursTest, TeammatesAtTheBallDoNotPushAFarPlayerAway) {
   }
 }
 
+// How near its own goal line (the least x) a robot in `role` comes in 20 s,
+// led there by a strong pull to the goal's middle, its position this unsure.
+double DeepestTowardItsGoal(const Behaviours::Params& params, const FieldSpec& field, Role role, double sigma) {
+  Behaviours behaviours(params, field, Kicks());
+  KinematicRobot robot;
+  robot.world.x_W = {-1.2, 0.2, std::numbers::pi};
+  robot.world.pose_sigma = {sigma / std::sqrt(2.0), sigma / std::sqrt(2.0), 0.1};
+  BehaviourCommand command;
+  command.behaviour = HighLevelBehaviour::kGoaliePosition;
+  command.has_target = true;
+  command.p_W_target = {-field.length / 2 + 0.15, 0};
+  MotionRequest r;
+  double deepest = 1e9;
+  for (int i = 0; i < 20 * 125; ++i) {
+    robot.See();
+    behaviours.NewTick();
+    behaviours.Run(command, robot.world, role, TeamFrame{}, &r);
+    robot.Move(r, 0.008);
+    deepest = std::min(deepest, robot.world.x_W.x());
+  }
+  return deepest;
+}
+
 // However it is led, a field player walks no deeper than area_keep_out into
 // its own penalty area's surroundings; the goalie may go in.
 TEST(BehavioursTest, WalksKeepFieldPlayersOutOfTheirOwnArea) {
@@ -385,29 +408,9 @@ TEST(BehavioursTest, WalksKeepFieldPlayersOutOfTheirOwnArea) {
   const Behaviours::Params params = ShippedParams();
   const double front = -field.length / 2 + field.penalty_area_depth;
   ASSERT_GT(params.area_keep_out, 0.05);
-  for (const Role role : {Role::kDefender, Role::kGoalie}) {
-    Behaviours behaviours(params, field, Kicks());
-    KinematicRobot robot;
-    robot.world.x_W = {-1.2, 0.2, std::numbers::pi};
-    BehaviourCommand command;
-    command.behaviour = HighLevelBehaviour::kGoaliePosition;  // a strong pull to the goal's middle
-    command.has_target = true;
-    command.p_W_target = {-field.length / 2 + 0.15, 0};
-    MotionRequest r;
-    double deepest = 1e9;
-    for (int i = 0; i < 20 * 125; ++i) {
-      robot.See();
-      behaviours.NewTick();
-      behaviours.Run(command, robot.world, role, TeamFrame{}, &r);
-      robot.Move(r, 0.008);
-      deepest = std::min(deepest, robot.world.x_W.x());
-    }
-    if (role == Role::kGoalie) {
-      EXPECT_LT(deepest, front - 0.3) << "the goalie reaches its place";
-    } else {
-      EXPECT_GT(deepest, front + params.area_keep_out - 0.01) << "the defender stays out of the area";
-    }
-  }
+  EXPECT_LT(DeepestTowardItsGoal(params, field, Role::kGoalie, 0.0), front - 0.3) << "the goalie reaches its place";
+  EXPECT_GT(DeepestTowardItsGoal(params, field, Role::kDefender, 0.0), front + params.area_keep_out - 0.01)
+      << "the defender stays out of the area";
 }
 
 // The keep-out grows with the position's uncertainty (area_keep_out_sigma), up
@@ -418,23 +421,7 @@ TEST(BehavioursTest, AnUncertainFieldPlayerKeepsFartherFromItsOwnArea) {
   const double front = -field.length / 2 + field.penalty_area_depth;
   ASSERT_GT(params.area_keep_out_sigma, 0.0);
   for (const double sigma : {0.0, 0.1, 1.0}) {
-    Behaviours behaviours(params, field, Kicks());
-    KinematicRobot robot;
-    robot.world.x_W = {-1.2, 0.2, std::numbers::pi};
-    robot.world.pose_sigma = {sigma / std::sqrt(2.0), sigma / std::sqrt(2.0), 0.1};
-    BehaviourCommand command;
-    command.behaviour = HighLevelBehaviour::kGoaliePosition;
-    command.has_target = true;
-    command.p_W_target = {-field.length / 2 + 0.15, 0};
-    MotionRequest r;
-    double deepest = 1e9;
-    for (int i = 0; i < 20 * 125; ++i) {
-      robot.See();
-      behaviours.NewTick();
-      behaviours.Run(command, robot.world, Role::kDefender, TeamFrame{}, &r);
-      robot.Move(r, 0.008);
-      deepest = std::min(deepest, robot.world.x_W.x());
-    }
+    const double deepest = DeepestTowardItsGoal(params, field, Role::kDefender, sigma);
     const double margin =
         std::min(params.area_keep_out + params.area_keep_out_sigma * sigma, params.area_keep_out_max);
     EXPECT_GT(deepest, front + margin - 0.01) << "sigma " << sigma;
